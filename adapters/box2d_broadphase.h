@@ -1,0 +1,66 @@
+#pragma once
+// Candidate pairs from Box2D's dynamic AABB tree (b2DynamicTree, Box2D 2.4.1).
+//
+// Why the scaling: Box2D 2.4 compiles its constants in (b2_aabbExtension = 0.1 length units). In
+// metres a 3 mm disc's fat AABB would be 200 mm wide and the tree would filter nothing, so this
+// adapter works in its own length unit, chosen so the fixed margin is a set fraction of the
+// smallest radius. Only AABBs cross into Box2D, in float; every position stays double outside.
+//
+// A body is reinserted only when it leaves its fat AABB; only then can a pair appear or vanish,
+// so the contact lists consult the tree only for bodies that moved (see contact_list.h).
+#include <cstdint>
+#include <vector>
+
+#include <box2d/b2_dynamic_tree.h>
+
+#include "vec2.h"
+
+namespace oh {
+
+/// A body in the tree: a particle index (>= 0) or a wall, stored as -(wall index + 1).
+using BodyRef = int32_t;
+inline BodyRef wallRef(int wall) { return -(wall + 1); }
+inline bool isWall(BodyRef r) { return r < 0; }
+inline int wallIndex(BodyRef r) { return -r - 1; }
+
+class Box2dBroadphase {
+public:
+    /// skin_m: the fat-AABB margin in metres that Box2D's fixed b2_aabbExtension is made to mean.
+    explicit Box2dBroadphase(double skin_m);
+
+    /// Inserts a body with the tight box [lo, hi] (m); returns its proxy id.
+    int add(BodyRef body, const Vec2& lo, const Vec2& hi);
+    /// Updates the body's box; true when the tree reinserted it (it left its fat AABB).
+    bool move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement);
+    void remove(int proxy);
+
+    /// Do the fat AABBs of two proxies overlap?
+    bool fatOverlap(int proxy_a, int proxy_b) const;
+
+    /// Calls cb(BodyRef) for every other body whose fat AABB overlaps this proxy's fat AABB.
+    template <class F>
+    void forEachOverlap(int proxy, F&& cb) const
+    {
+        struct Query {
+            const b2DynamicTree* tree;
+            int self;
+            F* cb;
+            bool QueryCallback(int32 id)
+            {
+                if (id != self) (*cb)(static_cast<BodyRef>(reinterpret_cast<intptr_t>(tree->GetUserData(id))));
+                return true;
+            }
+        } q{&tree_, proxy, &cb};
+        tree_.Query(&q, tree_.GetFatAABB(proxy));
+    }
+
+    double unitsPerMetre() const { return scale_; }
+
+private:
+    b2AABB toBox2d(const Vec2& lo, const Vec2& hi) const;
+
+    double scale_;
+    b2DynamicTree tree_;
+};
+
+} // namespace oh

@@ -1,0 +1,64 @@
+#pragma once
+// A contact law is four sub-models in fixed slots, normal -> damping -> tangential -> rolling,
+// each picked by name (the LAMMPS granular layout). ContactLawDef is what a scenario writes;
+// resolveContactLaw() validates it and turns it into the numbers the step uses.
+#include <string>
+#include <vector>
+
+#include "contact_law/normal.h"
+#include "contact_law/rolling.h"
+#include "contact_law/tangential.h"
+#include "material.h"
+
+namespace oh {
+
+struct ContactLawDef {
+    std::string normal = "hertz_line";  ///< hertz_line | hooke
+    double normal_stiffness_n_m = 0;    ///< K_n per metre of thickness, N/m (hooke only)
+
+    std::string damping = "ratio";      ///< ratio | restitution | none
+    double damping_ratio = 1.0;         ///< zeta of critical, normal (the paper: critical)
+    double restitution = 0.5;           ///< e, when damping = restitution
+    /// Tangential dashpot ratio of critical. Not 1: see the notes on the tangential dashpot in
+    /// README.md (a critical tangential dashpot keeps sliding contacts chattering).
+    double tangential_damping_ratio = 0.0;
+
+    std::string tangential = "linear_history"; ///< linear_history | none
+    /// K_t / K_n. Default: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
+    double stiffness_ratio = -1;        ///< < 0 means "Mindlin's ratio"
+    std::string slip_reset = "spring";  ///< spring | spring_dashpot
+    double friction_particle_deg = 34;  ///< particle-particle friction angle (the paper: 34 deg)
+    double friction_wall_deg = 30;      ///< particle-wall friction angle (the paper: 30 deg)
+
+    std::string rolling = "paper_reduced"; ///< none | paper_reduced | paper_literal | constant_torque | epsd
+    double rolling_limit_mgr = 2.5;     ///< alpha in M_lim = alpha m g r (paper caps)
+    double rolling_friction = 0.1;      ///< mu_r (Ai types A and C)
+    double rolling_damping_ratio = 0.3; ///< eta_r of the epsd dashpot
+};
+
+struct ContactLaw {
+    NormalModel normal;
+    double k_n_pp = 0;  ///< particle-particle K_n, N/m per metre
+    double k_n_pw = 0;  ///< particle-wall K_n, N/m per metre
+    double zeta_n = 0, zeta_t = 0;
+    bool friction = true;
+    double kappa = 0;   ///< K_t / K_n
+    SlipReset reset = SlipReset::spring;
+    double mu_pp = 0, mu_pw = 0;
+    RollingModel rolling = RollingModel::none;
+    double alpha = 0, mu_r = 0, eta_r = 0;
+};
+
+/// Names accepted by each slot, in registry order (for messages and `orehold check`).
+const std::vector<std::string>& normalModelNames();
+const std::vector<std::string>& dampingModelNames();
+const std::vector<std::string>& tangentialModelNames();
+const std::vector<std::string>& slipResetNames();
+const std::vector<std::string>& rollingModelNames();
+
+/// Validates the definition (throws InputError naming the key and its allowed range) and
+/// derives stiffnesses from the materials.
+ContactLaw resolveContactLaw(const ContactLawDef& def, const MaterialDef& particle,
+                             const WallMaterialDef& wall);
+
+} // namespace oh

@@ -1,0 +1,101 @@
+#pragma once
+// The candidate pairs and their per-contact history. A pair exists while the two fat AABBs
+// overlap in the broadphase; its springs (tangential xi, rolling theta_r) live as long as the
+// bodies touch and reset to zero when they part.
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "box2d_broadphase.h"
+#include "vec2.h"
+
+namespace oh {
+
+struct Contact {
+    int32_t i;          ///< particle
+    int32_t j;          ///< particle (i < j) in the particle list, wall index in the wall list
+    double c_n = 0;     ///< normal dashpot of this pair, N s/m per metre
+    double c_t = 0;     ///< tangential dashpot of this pair, N s/m per metre
+    double xi = 0;      ///< tangential spring displacement, m
+    double theta_r = 0; ///< rolling spring rotation (epsd), rad
+    // What the last step computed, for sensors and output:
+    double f_n = 0;     ///< normal force, N/m (>= 0)
+    double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
+    Vec2 normal = Vec2::Zero(); ///< from i (the wall) towards j (the particle)
+    Vec2 point = Vec2::Zero();  ///< m
+    bool touching = false;
+    bool sliding = false;
+};
+
+class ContactList {
+public:
+    std::vector<Contact> particle; ///< particle-particle pairs
+    std::vector<Contact> wall;     ///< particle-wall pairs
+
+    /// Drops pairs whose fat AABBs parted and adds new ones, looking only at bodies that the
+    /// broadphase reinserted. particle_proxy / wall_proxy map bodies to proxies (-1: not in the
+    /// tree). init(Contact&) fills the pair's constants.
+    template <class Init>
+    void update(const Box2dBroadphase& bp, const std::vector<int>& particle_proxy,
+                const std::vector<int>& wall_proxy, const std::vector<uint8_t>& particle_moved,
+                const std::vector<uint8_t>& wall_moved, Init&& init);
+
+    /// Forgets every pair with wall w (the wall was removed).
+    void dropWall(int w);
+
+    size_t touchingCount() const;
+
+private:
+    static uint64_t key(BodyRef a, BodyRef b)
+    {
+        return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
+    }
+    std::unordered_set<uint64_t> keys_;
+};
+
+template <class Init>
+void ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& particle_proxy,
+                         const std::vector<int>& wall_proxy,
+                         const std::vector<uint8_t>& particle_moved,
+                         const std::vector<uint8_t>& wall_moved, Init&& init)
+{
+    // Stale pairs: only a reinserted body can have parted from a partner. Order is kept, so the
+    // force sums run in the same order on every run (reproducibility).
+    auto prune = [&](std::vector<Contact>& list, bool with_wall) {
+        size_t out = 0;
+        for (size_t k = 0; k < list.size(); ++k) {
+            const Contact& c = list[k];
+            const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
+            const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
+            if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) {
+                keys_.erase(with_wall ? key(c.i, wallRef(c.j)) : key(c.i, c.j));
+                continue;
+            }
+            list[out++] = c;
+        }
+        list.resize(out);
+    };
+    prune(particle, false);
+    prune(wall, true);
+
+    auto addPairs = [&](BodyRef self, int proxy) {
+        bp.forEachOverlap(proxy, [&](BodyRef other) {
+            if (isWall(self) && isWall(other)) return;
+            BodyRef a = self, b = other;
+            if (isWall(a) || (!isWall(b) && b < a)) std::swap(a, b);
+            if (!keys_.insert(key(a, b)).second) return;
+            Contact c;
+            c.i = a;
+            c.j = isWall(b) ? wallIndex(b) : b;
+            std::vector<Contact>& list = isWall(b) ? wall : particle;
+            init(c, isWall(b));
+            list.push_back(c);
+        });
+    };
+    for (size_t p = 0; p < particle_moved.size(); ++p)
+        if (particle_moved[p]) addPairs(BodyRef(p), particle_proxy[p]);
+    for (size_t w = 0; w < wall_moved.size(); ++w)
+        if (wall_moved[w] && wall_proxy[w] >= 0) addPairs(wallRef(int(w)), wall_proxy[w]);
+}
+
+} // namespace oh

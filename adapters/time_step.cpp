@@ -1,0 +1,54 @@
+#include "time_step.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "errors.h"
+
+namespace oh {
+namespace {
+
+double modeLimit(double k, double m_mode, double zeta)
+{
+    const double w = std::sqrt(k / m_mode);
+    return 2.0 / w * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+} // namespace
+
+TimeStepLimit criticalTimeStep(const ContactLaw& law, double m, double r, double iota)
+{
+    TimeStepLimit lim;
+    lim.normal_s = std::min(modeLimit(law.k_n_pp, 0.5 * m, law.zeta_n),
+                            modeLimit(law.k_n_pw, m, law.zeta_n));
+    lim.tangential_s = INFINITY;
+    if (law.friction) {
+        const double inv_mt = 1.0 / m + r * r / (iota * m * r * r);
+        const double mt_pp = 0.5 / inv_mt, mt_pw = 1.0 / inv_mt;
+        lim.tangential_s = std::min(
+            modeLimit(law.kappa * law.k_n_pp, mt_pp, law.zeta_t * std::sqrt(0.5 * m / mt_pp)),
+            modeLimit(law.kappa * law.k_n_pw, mt_pw, law.zeta_t * std::sqrt(m / mt_pw)));
+    }
+    const bool normal_governs = lim.normal_s <= lim.tangential_s;
+    lim.critical_s = normal_governs ? lim.normal_s : lim.tangential_s;
+    lim.governing = normal_governs ? "normal spring-dashpot" : "tangential spring-dashpot";
+    return lim;
+}
+
+double chooseTimeStep(double requested_s, double safety, const TimeStepLimit& limit)
+{
+    if (!(safety > 0.0 && safety <= 1.0))
+        throw InputError(fmt::format("time_step.safety = {}: out of range (allowed: (0, 1])", safety));
+    if (requested_s == 0.0) return safety * limit.critical_s;
+    if (!(requested_s > 0.0))
+        throw InputError(fmt::format("time_step.value = {} s: must be > 0", requested_s));
+    if (requested_s > limit.critical_s)
+        throw InputError(fmt::format(
+            "time_step.value = {:.4g} s is unstable: the critical step is {:.4g} s (set by the {} "
+            "of the lightest particle); use at most {:.4g} s (safety 0.2)",
+            requested_s, limit.critical_s, limit.governing, 0.2 * limit.critical_s));
+    return requested_s;
+}
+
+} // namespace oh

@@ -1,0 +1,90 @@
+#include "wall_sensors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "errors.h"
+
+namespace oh {
+
+WallSensors::WallSensors(const World& world, const WallSensorDef& def) : def_(def)
+{
+    if (def.bins < 1 || def.bins > 100000)
+        throw InputError(fmt::format("sensors.bins = {}: out of range (allowed: 1 to 100000)", def.bins));
+    if (!(def.bin_length_m >= 0.0))
+        throw InputError(fmt::format("sensors.bin_length = {} m: must be >= 0", def.bin_length_m));
+    if (!(def.thickness_m > 0.0))
+        throw InputError(fmt::format("sensors.thickness = {} m: must be > 0", def.thickness_m));
+    for (const WallDef& w : world.walls()) {
+        Bins b;
+        b.length_m = (w.p1 - w.p0).norm();
+        const int n = def.bin_length_m > 0 ? std::max(1, int(std::ceil(b.length_m / def.bin_length_m - 1e-9)))
+                                           : def.bins;
+        b.bin_m = def.bin_length_m > 0 ? def.bin_length_m : b.length_m / n;
+        b.fn.assign(n, 0.0);
+        b.ft.assign(n, 0.0);
+        b.count.assign(n, 0.0);
+        bins_.push_back(b);
+    }
+}
+
+void WallSensors::reset(double t_s)
+{
+    for (Bins& b : bins_) {
+        std::fill(b.fn.begin(), b.fn.end(), 0.0);
+        std::fill(b.ft.begin(), b.ft.end(), 0.0);
+        std::fill(b.count.begin(), b.count.end(), 0.0);
+        b.force.setZero();
+        b.fn_total = b.ft_total = 0.0;
+    }
+    t0_ = t_s;
+    steps_ = 0;
+}
+
+void WallSensors::observe(const World& world)
+{
+    ++steps_;
+    for (const Contact& c : world.contacts().wall) {
+        if (!c.touching) continue;
+        const WallState& w = world.wallStates()[c.j];
+        Bins& b = bins_[c.j];
+        const Vec2 along = (w.b - w.a) / b.length_m;
+        Vec2 side = perp(along);
+        if (side.dot(world.particles().pos[c.i] - w.a) < 0) side = -side;
+        // Force of the particle on the wall: minus the contact force on the particle.
+        const Vec2 f = -(c.f_n * c.normal + c.f_t * perp(c.normal));
+        const double fn = -f.dot(side), ft = f.dot(along);
+        const double s = (c.point - w.a).dot(along);
+        const int k = std::clamp(int(s / b.bin_m), 0, int(b.fn.size()) - 1);
+        b.fn[k] += fn;
+        b.ft[k] += ft;
+        b.count[k] += 1.0;
+        b.force += f;
+        b.fn_total += fn;
+        b.ft_total += ft;
+    }
+}
+
+WallProfile WallSensors::profile(int w, double t_s) const
+{
+    const Bins& b = bins_[w];
+    const double inv = steps_ > 0 ? 1.0 / steps_ : 0.0;
+    WallProfile p;
+    for (size_t k = 0; k < b.fn.size(); ++k) {
+        const double start = k * b.bin_m;
+        const double len = std::min(b.bin_m, b.length_m - start);
+        const double area = len * def_.thickness_m;
+        p.centre_m.push_back(start + 0.5 * len);
+        p.normal_pa.push_back(b.fn[k] * inv / area);
+        p.shear_pa.push_back(b.ft[k] * inv / area);
+        p.contacts.push_back(b.count[k] * inv);
+    }
+    p.normal_force_n = b.fn_total * inv;
+    p.shear_force_n = b.ft_total * inv;
+    p.force_n = b.force * inv;
+    p.window_s = t_s - t0_;
+    return p;
+}
+
+} // namespace oh

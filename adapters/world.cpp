@@ -1,0 +1,289 @@
+#include "world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact_geometry.h"
+#include "contact_law/damping.h"
+#include "errors.h"
+
+namespace oh {
+namespace {
+
+double smallestRadius(const Particles& p)
+{
+    double r = INFINITY;
+    for (double ri : p.radius) r = std::min(r, ri);
+    return r;
+}
+
+void segmentBox(const WallState& w, Vec2& lo, Vec2& hi)
+{
+    lo = w.a.cwiseMin(w.b);
+    hi = w.a.cwiseMax(w.b);
+}
+
+} // namespace
+
+World::World(const WorldDef& def, Particles particles, std::vector<WallDef> walls)
+    : law_(resolveContactLaw(def.contact, def.material, def.wall_material)),
+      max_overlap_fraction_(def.max_overlap_fraction),
+      gravity_(def.gravity_m_s2),
+      p_(std::move(particles)),
+      walls_(std::move(walls)),
+      broadphase_(def.skin_fraction * smallestRadius(p_))
+{
+    if (p_.size() == 0) throw InputError("particles: none to simulate (need at least 1)");
+    if (!(def.skin_fraction > 0.0 && def.skin_fraction <= 2.0))
+        throw InputError(fmt::format("world.skin_fraction = {}: out of range (allowed: (0, 2])", def.skin_fraction));
+    if (!(def.max_overlap_fraction > 0.0 && def.max_overlap_fraction <= 1.0))
+        throw InputError(fmt::format("world.max_overlap_fraction = {}: out of range (allowed: (0, 1])",
+                                     def.max_overlap_fraction));
+    size_t lightest = 0;
+    double iota_min = INFINITY;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
+            throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
+        if (p_.mass[i] < p_.mass[lightest]) lightest = i;
+        iota_min = std::min(iota_min, p_.inertia[i] / (p_.mass[i] * p_.radius[i] * p_.radius[i]));
+    }
+    limit_ = criticalTimeStep(law_, p_.mass[lightest], p_.radius[lightest], iota_min);
+    dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
+
+    const double g = gravity_.norm();
+    for (size_t i = 0; i < p_.size(); ++i)
+        p_.m_lim[i] = isParticleCap(law_.rolling) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
+
+    particle_proxy_.resize(p_.size());
+    particle_moved_.assign(p_.size(), 1);
+    for (size_t i = 0; i < p_.size(); ++i) {
+        const Vec2 r(p_.radius[i], p_.radius[i]);
+        particle_proxy_[i] = broadphase_.add(BodyRef(i), p_.pos[i] - r, p_.pos[i] + r);
+    }
+    wall_proxy_.assign(walls_.size(), -1);
+    wall_moved_.assign(walls_.size(), 1);
+    for (size_t w = 0; w < walls_.size(); ++w) {
+        wall_state_.push_back(wallStateAt(walls_[w], 0.0));
+        if (!wall_state_[w].active) continue;
+        Vec2 lo, hi;
+        segmentBox(wall_state_[w], lo, hi);
+        wall_proxy_[w] = broadphase_.add(wallRef(int(w)), lo, hi);
+    }
+    contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
+                     [this](Contact& c, bool wall) { initContact(c, wall); });
+    contactForces();
+    rotationCap();
+}
+
+void World::initContact(Contact& c, bool wall) const
+{
+    const double m_eff = reducedMass(p_.mass[c.i], wall ? INFINITY : p_.mass[c.j]);
+    const double k_n = wall ? law_.k_n_pw : law_.k_n_pp;
+    c.c_n = dashpotCoefficient(law_.zeta_n, m_eff, k_n);
+    c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, law_.kappa * k_n);
+}
+
+void World::step()
+{
+    kickDrift();
+    time_s_ += dt_;
+    ++step_;
+    moveWalls();
+    findPairs();
+    contactForces();
+    rotationCap();
+    kick();
+}
+
+void World::advanceTo(double t_end_s)
+{
+    while (time_s_ < t_end_s - 0.5 * dt_) step();
+}
+
+void World::kickDrift()
+{
+    const double h = 0.5 * dt_;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        p_.vel[i] += (h / p_.mass[i]) * p_.force[i];
+        p_.omega[i] += h * p_.torque[i] / p_.inertia[i];
+        p_.pos[i] += dt_ * p_.vel[i];
+        p_.angle[i] += dt_ * p_.omega[i];
+    }
+}
+
+void World::moveWalls()
+{
+    for (size_t w = 0; w < walls_.size(); ++w) {
+        wall_moved_[w] = 0;
+        if (wall_proxy_[w] < 0) continue;
+        const WallState before = wall_state_[w];
+        wall_state_[w] = wallStateAt(walls_[w], time_s_);
+        if (!wall_state_[w].active) {
+            broadphase_.remove(wall_proxy_[w]);
+            wall_proxy_[w] = -1;
+            contacts_.dropWall(int(w));
+            continue;
+        }
+        if (wall_state_[w].a == before.a && wall_state_[w].b == before.b) continue;
+        Vec2 lo, hi;
+        segmentBox(wall_state_[w], lo, hi);
+        wall_moved_[w] = broadphase_.move(wall_proxy_[w], lo, hi, wall_state_[w].a - before.a);
+    }
+}
+
+void World::findPairs()
+{
+    bool any = false;
+    for (uint8_t m : wall_moved_) any |= m != 0;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        const Vec2 r(p_.radius[i], p_.radius[i]);
+        const bool moved = broadphase_.move(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
+        particle_moved_[i] = moved;
+        any |= moved;
+    }
+    if (!any) return;
+    contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
+                     [this](Contact& c, bool wall) { initContact(c, wall); });
+}
+
+void World::overlapBlowUp(int i, double overlap, double r, const char* with) const
+{
+    throw SimulationError(fmt::format(
+        "blow-up at step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}) m overlaps {} by "
+        "{:.3g} mm = {:.0f} % of the radius (limit {:.0f} %). Likely cause: the time step "
+        "({:.3g} s, critical {:.3g} s) is too large for the stiffness (K_n = {:.3g} N/m), the "
+        "material is too soft for the load, or a wall is driven into the packing too fast.",
+        step_, time_s_, i, p_.pos[i].x(), p_.pos[i].y(), with, overlap * 1e3,
+        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s, law_.k_n_pp));
+}
+
+void World::contactForces()
+{
+    for (size_t i = 0; i < p_.size(); ++i) {
+        p_.force[i] = p_.mass[i] * gravity_;
+        p_.torque[i] = 0.0;
+        p_.contact_count[i] = 0;
+    }
+    const bool contact_rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
+
+    // One contact, body i (a particle, or nothing for a wall) against particle j: relative
+    // velocity of j's contact point, then the four slots in order.
+    auto evaluate = [&](Contact& c, const ContactPoint& g, int j, const Vec2& v_other, double omega_other,
+                        double k_n, double mu, double r_roll) {
+        const Vec2 t = perp(g.normal);
+        const Vec2 rj = g.point - p_.pos[j];
+        const Vec2 v_rel = p_.vel[j] + crossZ(p_.omega[j], rj) - v_other;
+        const double f_n = voigtNormalForce(normalSpringForce(k_n, g.overlap), c.c_n, -v_rel.dot(g.normal));
+        TangentialResult ft{0.0, false};
+        if (law_.friction)
+            ft = tangentialForce({law_.kappa * k_n, c.c_t, mu, law_.reset}, f_n, v_rel.dot(t), dt_, c.xi);
+        double m_roll = 0.0;
+        if (contact_rolling) {
+            RollingContactParams rp;
+            rp.m_max = law_.mu_r * r_roll * f_n;
+            if (law_.rolling == RollingModel::epsd) {
+                rp.k_r = 2.25 * k_n * law_.mu_r * law_.mu_r * r_roll * r_roll;
+                const double i_r = p_.inertia[j] + p_.mass[j] * p_.radius[j] * p_.radius[j];
+                rp.c_r = law_.eta_r * 2.0 * std::sqrt(i_r * rp.k_r);
+            }
+            m_roll = -rollingContactTorque(law_.rolling, rp, omega_other - p_.omega[j], dt_, c.theta_r);
+        }
+        c.f_n = f_n;
+        c.f_t = ft.force;
+        c.sliding = ft.sliding;
+        c.normal = g.normal;
+        c.point = g.point;
+        c.touching = true;
+        ++p_.contact_count[j];
+        return std::pair<Vec2, double>(f_n * g.normal + ft.force * t, m_roll);
+    };
+    auto apart = [](Contact& c) {
+        c.touching = c.sliding = false;
+        c.xi = c.theta_r = c.f_n = c.f_t = 0.0;
+    };
+
+    for (Contact& c : contacts_.particle) {
+        const int i = c.i, j = c.j;
+        ContactPoint g;
+        if (!discDiscContact(p_.pos[i], p_.radius[i], p_.pos[j], p_.radius[j], g)) { apart(c); continue; }
+        const double r_min = std::min(p_.radius[i], p_.radius[j]);
+        if (g.overlap > max_overlap_fraction_ * r_min) overlapBlowUp(i, g.overlap, r_min, fmt::format("particle {}", j).c_str());
+        const Vec2 ri = g.point - p_.pos[i];
+        const Vec2 v_i = p_.vel[i] + crossZ(p_.omega[i], ri);
+        const double r_roll = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+        const auto [f, m_roll] = evaluate(c, g, j, v_i, p_.omega[i], law_.k_n_pp, law_.mu_pp, r_roll);
+        ++p_.contact_count[i];
+        p_.force[j] += f;
+        p_.force[i] -= f;
+        p_.torque[j] += cross(g.point - p_.pos[j], f) + m_roll;
+        p_.torque[i] -= cross(ri, f) + m_roll;
+    }
+    for (Contact& c : contacts_.wall) {
+        const WallState& w = wall_state_[c.j];
+        const int i = c.i;
+        ContactPoint g;
+        if (!segmentDiscContact(w.a, w.b, p_.pos[i], p_.radius[i], g)) { apart(c); continue; }
+        if (g.overlap > max_overlap_fraction_ * p_.radius[i])
+            overlapBlowUp(i, g.overlap, p_.radius[i], fmt::format("wall '{}'", walls_[c.j].name).c_str());
+        const auto [f, m_roll] = evaluate(c, g, i, w.velocityAt(g.point), w.omega, law_.k_n_pw, law_.mu_pw, p_.radius[i]);
+        p_.force[i] += f;
+        p_.torque[i] += cross(g.point - p_.pos[i], f) + m_roll;
+    }
+}
+
+void World::rotationCap()
+{
+    if (!isParticleCap(law_.rolling)) return;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        const RotationCapResult r = applyRotationCap(law_.rolling, p_.torque[i], p_.m_lim[i]);
+        p_.torque[i] = r.torque;
+        p_.locked[i] = r.locked;
+    }
+}
+
+void World::kick()
+{
+    const double h = 0.5 * dt_;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        p_.vel[i] += (h / p_.mass[i]) * p_.force[i];
+        p_.omega[i] = p_.locked[i] ? 0.0 : p_.omega[i] + h * p_.torque[i] / p_.inertia[i];
+        if (!std::isfinite(p_.vel[i].x() + p_.vel[i].y() + p_.omega[i] + p_.pos[i].x() + p_.pos[i].y()))
+            throw SimulationError(fmt::format(
+                "blow-up at step {} (t = {:.6g} s): particle {} has a non-finite position or "
+                "velocity. Likely cause: the time step ({:.3g} s, critical {:.3g} s) or a "
+                "non-finite input (force, stiffness, gravity).",
+                step_, time_s_, i, dt_, limit_.critical_s));
+    }
+}
+
+double World::kineticEnergy() const
+{
+    double e = 0.0;
+    for (size_t i = 0; i < p_.size(); ++i)
+        e += 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.inertia[i] * p_.omega[i] * p_.omega[i]);
+    return e;
+}
+
+double World::totalMass() const
+{
+    double m = 0.0;
+    for (double mi : p_.mass) m += mi;
+    return m;
+}
+
+void World::restoreClock(double time_s, int64_t step)
+{
+    time_s_ = time_s;
+    step_ = step;
+    for (size_t w = 0; w < walls_.size(); ++w) {
+        wall_state_[w] = wallStateAt(walls_[w], time_s_);
+        if (!wall_state_[w].active && wall_proxy_[w] >= 0) {
+            broadphase_.remove(wall_proxy_[w]);
+            wall_proxy_[w] = -1;
+            contacts_.dropWall(int(w));
+        }
+    }
+}
+
+} // namespace oh

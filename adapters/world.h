@@ -1,0 +1,95 @@
+#pragma once
+// The DEM world: particles, walls, contacts, and the step as a sequence of named stages.
+//
+//   kickDrift        v += dt/2 F/m, x += dt v                 (velocity Verlet, first half)
+//   moveWalls        prescribed wall motion, removals
+//   findPairs        Box2D tree -> candidate pairs (contact_list.h)
+//   contactForces    normal -> damping -> tangential -> rolling (per contact)
+//   rotationCap      the paper's cap on the summed moment (per particle)
+//   kick             v += dt/2 F/m, checks for NaN / runaway overlap
+#include <cstdint>
+#include <vector>
+
+#include "box2d_broadphase.h"
+#include "contact_law/contact_law.h"
+#include "contact_list.h"
+#include "material.h"
+#include "particles.h"
+#include "time_step.h"
+#include "walls.h"
+
+namespace oh {
+
+struct WorldDef {
+    Vec2 gravity_m_s2 = Vec2(0, -9.81);
+    double time_step_s = 0;           ///< 0: time_step_safety * critical step
+    double time_step_safety = 0.2;
+    /// A contact whose overlap exceeds this fraction of the smaller radius stops the run.
+    double max_overlap_fraction = 0.5;
+    /// Broadphase skin as a fraction of the smallest radius (see box2d_broadphase.h).
+    double skin_fraction = 0.25;
+    MaterialDef material;
+    WallMaterialDef wall_material;
+    ContactLawDef contact;
+};
+
+class World {
+public:
+    World(const WorldDef& def, Particles particles, std::vector<WallDef> walls);
+
+    void step();
+    /// Steps until time() >= t_end_s (at least the steps that fit).
+    void advanceTo(double t_end_s);
+
+    double time() const { return time_s_; }
+    int64_t stepCount() const { return step_; }
+    double timeStep() const { return dt_; }
+    const TimeStepLimit& timeStepLimit() const { return limit_; }
+    const ContactLaw& law() const { return law_; }
+
+    const Particles& particles() const { return p_; }
+    Particles& particles() { return p_; }
+    const std::vector<WallDef>& walls() const { return walls_; }
+    const std::vector<WallState>& wallStates() const { return wall_state_; }
+    const ContactList& contacts() const { return contacts_; }
+
+    /// The gravity vector may change during a run (tilting the hold by rotating gravity).
+    void setGravity(const Vec2& g_m_s2) { gravity_ = g_m_s2; }
+    const Vec2& gravity() const { return gravity_; }
+
+    /// Translational + rotational kinetic energy, J/m.
+    double kineticEnergy() const;
+    double totalMass() const;
+
+    /// Restores time and step counter (checkpoint/resume); the state itself is in particles().
+    void restoreClock(double time_s, int64_t step);
+
+private:
+    void kickDrift();
+    void moveWalls();
+    void findPairs();
+    void contactForces();
+    void rotationCap();
+    void kick();
+    void initContact(Contact& c, bool wall) const;
+    [[noreturn]] void overlapBlowUp(int i, double overlap, double r, const char* with) const;
+
+    ContactLaw law_;
+    TimeStepLimit limit_;
+    double dt_ = 0;
+    double max_overlap_fraction_;
+    Vec2 gravity_;
+    double time_s_ = 0;
+    int64_t step_ = 0;
+
+    Particles p_;
+    std::vector<WallDef> walls_;
+    std::vector<WallState> wall_state_;
+
+    Box2dBroadphase broadphase_;
+    std::vector<int> particle_proxy_, wall_proxy_;
+    std::vector<uint8_t> particle_moved_, wall_moved_;
+    ContactList contacts_;
+};
+
+} // namespace oh

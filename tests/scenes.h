@@ -1,0 +1,23 @@
+#pragma once
+// Small scenes shared by the tests.
+#include <cmath>
+
+#include "world.h"
+
+namespace oh::test {
+
+constexpr double kPi = 3.14159265358979323846;
+inline double deg(double d) { return d * kPi / 180.0; }
+
+/// One disc of radius r resting (just touching) on a long floor along x; gravity tilted by theta
+/// so that the floor acts as an incline sloping down towards +x.
+inline World discOnIncline(WorldDef def, double theta_rad, double r = 4e-3)
+{
+    def.gravity_m_s2 = 9.81 * Vec2(std::sin(theta_rad), -std::cos(theta_rad));
+    Particles p;
+    p.addDisc(Vec2(0.0, r), r, def.material.density_kg_m3);
+    std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
+    return World(def, std::move(p), std::move(walls));
+}
+
+} // namespace oh::test
