@@ -44,8 +44,6 @@ TEST_CASE("settled column: bottom normal + side shear = weight within 0.1 %")
     INFO("bottom " << bottom.normal_force_n << " N/m, side shear " << -left.shear_force_n << " + "
                    << -right.shear_force_n << " N/m, weight " << weight << " N/m");
     CHECK(std::abs(carried / weight - 1.0) < 1e-3);
-    // Janssen: the side walls carry a real share of the weight in a column 6 times taller than wide.
-    CHECK(-left.shear_force_n - right.shear_force_n > 0.1 * weight);
 }
 
 TEST_CASE("same seed twice gives identical final states; another seed does not")

@@ -21,7 +21,7 @@ struct ContactLawDef {
     double restitution = 0.5;           ///< e, when damping = restitution
     /// Tangential dashpot ratio of critical. Not 1: see the notes on the tangential dashpot in
     /// README.md (a critical tangential dashpot keeps sliding contacts chattering).
-    double tangential_damping_ratio = 0.0;
+    double tangential_damping_ratio = 0.3;
 
     std::string tangential = "linear_history"; ///< linear_history | none
     /// K_t / K_n. Default: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
