@@ -4,7 +4,9 @@
 
 namespace oh {
 
-Box2dBroadphase::Box2dBroadphase(double skin_m) : scale_(b2_aabbExtension / skin_m) {}
+Box2dBroadphase::Box2dBroadphase(double skin_m) : scale_(b2_aabbExtension / skin_m), tree_(std::make_unique<b2DynamicTree>()) {}
+
+void Box2dBroadphase::clear() { tree_ = std::make_unique<b2DynamicTree>(); }
 
 b2AABB Box2dBroadphase::toBox2d(const Vec2& lo, const Vec2& hi) const
 {
@@ -16,21 +18,21 @@ b2AABB Box2dBroadphase::toBox2d(const Vec2& lo, const Vec2& hi) const
 
 int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
 {
-    return tree_.CreateProxy(toBox2d(lo, hi), reinterpret_cast<void*>(static_cast<intptr_t>(body)));
+    return tree_->CreateProxy(toBox2d(lo, hi), reinterpret_cast<void*>(static_cast<intptr_t>(body)));
 }
 
 bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement)
 {
     const b2Vec2 d(static_cast<float>(displacement.x() * scale_),
                    static_cast<float>(displacement.y() * scale_));
-    return tree_.MoveProxy(proxy, toBox2d(lo, hi), d);
+    return tree_->MoveProxy(proxy, toBox2d(lo, hi), d);
 }
 
-void Box2dBroadphase::remove(int proxy) { tree_.DestroyProxy(proxy); }
+void Box2dBroadphase::remove(int proxy) { tree_->DestroyProxy(proxy); }
 
 bool Box2dBroadphase::fatOverlap(int a, int b) const
 {
-    return b2TestOverlap(tree_.GetFatAABB(a), tree_.GetFatAABB(b));
+    return b2TestOverlap(tree_->GetFatAABB(a), tree_->GetFatAABB(b));
 }
 
 } // namespace oh

@@ -9,7 +9,7 @@
 // A body is reinserted only when it leaves its fat AABB; only then can a pair appear or vanish,
 // so the contact lists consult the tree only for bodies that moved (see contact_list.h).
 #include <cstdint>
-#include <vector>
+#include <memory>
 
 #include <box2d/b2_dynamic_tree.h>
 
@@ -33,6 +33,8 @@ public:
     /// Updates the body's box; true when the tree reinserted it (it left its fat AABB).
     bool move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement);
     void remove(int proxy);
+    /// Empties the tree.
+    void clear();
 
     /// Do the fat AABBs of two proxies overlap?
     bool fatOverlap(int proxy_a, int proxy_b) const;
@@ -50,8 +52,8 @@ public:
                 if (id != self) (*cb)(static_cast<BodyRef>(reinterpret_cast<intptr_t>(tree->GetUserData(id))));
                 return true;
             }
-        } q{&tree_, proxy, &cb};
-        tree_.Query(&q, tree_.GetFatAABB(proxy));
+        } q{tree_.get(), proxy, &cb};
+        tree_->Query(&q, tree_->GetFatAABB(proxy));
     }
 
     double unitsPerMetre() const { return scale_; }
@@ -60,7 +62,7 @@ private:
     b2AABB toBox2d(const Vec2& lo, const Vec2& hi) const;
 
     double scale_;
-    b2DynamicTree tree_;
+    std::unique_ptr<b2DynamicTree> tree_;
 };
 
 } // namespace oh

@@ -40,12 +40,20 @@ public:
                 const std::vector<int>& wall_proxy, const std::vector<uint8_t>& particle_moved,
                 const std::vector<uint8_t>& wall_moved, Init&& init);
 
+    /// Copies the springs (xi, theta_r) and last forces of saved touching contacts onto the
+    /// matching pairs of this list (both sorted by (i, j)). Throws if one has no match.
+    void restoreHistory(const std::vector<Contact>& saved_particle, const std::vector<Contact>& saved_wall);
+
     /// Forgets every pair with wall w (the wall was removed).
     void dropWall(int w);
 
     size_t touchingCount() const;
 
 private:
+    /// Keeps each list sorted by (i, j): the order of the force sums then depends only on the
+    /// state, not on the tree's history, so a run resumed from a checkpoint (fresh tree) adds
+    /// forces in the same order and reproduces the uninterrupted run bit for bit.
+    static void mergeSorted(std::vector<Contact>& list, std::vector<Contact>& fresh);
     static uint64_t key(BodyRef a, BodyRef b)
     {
         return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
@@ -78,6 +86,7 @@ void ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
     prune(particle, false);
     prune(wall, true);
 
+    std::vector<Contact> fresh_particle, fresh_wall;
     auto addPairs = [&](BodyRef self, int proxy) {
         bp.forEachOverlap(proxy, [&](BodyRef other) {
             if (isWall(self) && isWall(other)) return;
@@ -87,15 +96,16 @@ void ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             Contact c;
             c.i = a;
             c.j = isWall(b) ? wallIndex(b) : b;
-            std::vector<Contact>& list = isWall(b) ? wall : particle;
             init(c, isWall(b));
-            list.push_back(c);
+            (isWall(b) ? fresh_wall : fresh_particle).push_back(c);
         });
     };
     for (size_t p = 0; p < particle_moved.size(); ++p)
         if (particle_moved[p]) addPairs(BodyRef(p), particle_proxy[p]);
     for (size_t w = 0; w < wall_moved.size(); ++w)
         if (wall_moved[w] && wall_proxy[w] >= 0) addPairs(wallRef(int(w)), wall_proxy[w]);
+    mergeSorted(particle, fresh_particle);
+    mergeSorted(wall, fresh_wall);
 }
 
 } // namespace oh

@@ -40,40 +40,131 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     if (!(def.max_overlap_fraction > 0.0 && def.max_overlap_fraction <= 1.0))
         throw InputError(fmt::format("world.max_overlap_fraction = {}: out of range (allowed: (0, 1])",
                                      def.max_overlap_fraction));
+    for (size_t i = 0; i < p_.size(); ++i)
+        if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
+            throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
+    limit_ = lightestParticleLimit();
+    dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
+    setRotationLimits(0);
+    wall_proxy_.assign(walls_.size(), -1);
+    wall_moved_.assign(walls_.size(), 0);
+    for (const WallDef& wd : walls_) wall_state_.push_back(wallStateAt(wd, 0.0));
+    rebuildPairs({}, {});
+    contactForces();
+    rotationCap();
+}
+
+TimeStepLimit World::lightestParticleLimit() const
+{
     size_t lightest = 0;
     double iota_min = INFINITY;
     for (size_t i = 0; i < p_.size(); ++i) {
-        if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
-            throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
         if (p_.mass[i] < p_.mass[lightest]) lightest = i;
         iota_min = std::min(iota_min, p_.inertia[i] / (p_.mass[i] * p_.radius[i] * p_.radius[i]));
     }
-    limit_ = criticalTimeStep(law_, p_.mass[lightest], p_.radius[lightest], iota_min);
-    dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
+    return criticalTimeStep(law_, p_.mass[lightest], p_.radius[lightest], iota_min);
+}
 
+void World::checkTimeStep()
+{
+    limit_ = lightestParticleLimit();
+    if (dt_ > limit_.critical_s)
+        throw InputError(fmt::format("time step {:.4g} s is unstable for the particles now in the "
+                                     "world: the critical step is {:.4g} s", dt_, limit_.critical_s));
+}
+
+void World::setRotationLimits(size_t first)
+{
     const double g = gravity_.norm();
-    for (size_t i = 0; i < p_.size(); ++i)
+    for (size_t i = first; i < p_.size(); ++i)
         p_.m_lim[i] = isParticleCap(law_.rolling) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
+}
 
+void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history)
+{
+    broadphase_.clear();
     particle_proxy_.resize(p_.size());
     particle_moved_.assign(p_.size(), 1);
     for (size_t i = 0; i < p_.size(); ++i) {
         const Vec2 r(p_.radius[i], p_.radius[i]);
         particle_proxy_[i] = broadphase_.add(BodyRef(i), p_.pos[i] - r, p_.pos[i] + r);
     }
-    wall_proxy_.assign(walls_.size(), -1);
-    wall_moved_.assign(walls_.size(), 1);
     for (size_t w = 0; w < walls_.size(); ++w) {
-        wall_state_.push_back(wallStateAt(walls_[w], 0.0));
+        wall_proxy_[w] = -1;
+        wall_moved_[w] = wall_state_[w].active;
         if (!wall_state_[w].active) continue;
         Vec2 lo, hi;
         segmentBox(wall_state_[w], lo, hi);
         wall_proxy_[w] = broadphase_.add(wallRef(int(w)), lo, hi);
     }
+    contacts_ = ContactList();
     contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
                      [this](Contact& c, bool wall) { initContact(c, wall); });
-    contactForces();
-    rotationCap();
+    contacts_.restoreHistory(particle_history, wall_history);
+}
+
+namespace {
+
+/// Applies f(array) to every per-particle array, so that adding and removing stay in step with
+/// the fields of Particles.
+template <class F>
+void forEachArray(Particles& p, const Particles& q, F&& f)
+{
+    f(p.pos, q.pos), f(p.vel, q.vel), f(p.force, q.force), f(p.angle, q.angle);
+    f(p.omega, q.omega), f(p.torque, q.torque), f(p.radius, q.radius), f(p.mass, q.mass);
+    f(p.inertia, q.inertia), f(p.m_lim, q.m_lim), f(p.locked, q.locked);
+    f(p.contact_count, q.contact_count);
+}
+
+} // namespace
+
+void World::addParticles(const Particles& more)
+{
+    const size_t first = p_.size();
+    forEachArray(p_, more, [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); });
+    for (size_t i = first; i < p_.size(); ++i) p_.force[i] = p_.mass[i] * gravity_;
+    checkTimeStep();
+    setRotationLimits(first);
+    rebuildPairs(contacts_.particle, contacts_.wall);
+}
+
+void World::removeParticles(const std::vector<uint8_t>& remove)
+{
+    std::vector<int32_t> new_index(p_.size(), -1);
+    int32_t n = 0;
+    for (size_t i = 0; i < p_.size(); ++i)
+        if (!remove[i]) new_index[i] = n++;
+    if (size_t(n) == p_.size()) return;
+    forEachArray(p_, p_, [&](auto& a, const auto&) {
+        size_t out = 0;
+        for (size_t i = 0; i < a.size(); ++i)
+            if (!remove[i]) a[out++] = a[i];
+        a.resize(out);
+    });
+    // The index map is monotone, so the lists stay sorted by (i, j).
+    auto remap = [&](std::vector<Contact> list, bool wall) {
+        size_t out = 0;
+        for (Contact& c : list) {
+            if (new_index[c.i] < 0 || (!wall && new_index[c.j] < 0)) continue;
+            c.i = new_index[c.i];
+            if (!wall) c.j = new_index[c.j];
+            list[out++] = c;
+        }
+        list.resize(out);
+        return list;
+    };
+    rebuildPairs(remap(contacts_.particle, false), remap(contacts_.wall, true));
+}
+
+void World::restore(double time_s, int64_t step, Particles particles,
+                    const std::vector<Contact>& particle_contacts, const std::vector<Contact>& wall_contacts)
+{
+    time_s_ = time_s;
+    step_ = step;
+    p_ = std::move(particles);
+    for (size_t w = 0; w < walls_.size(); ++w) wall_state_[w] = wallStateAt(walls_[w], time_s_);
+    checkTimeStep();
+    rebuildPairs(particle_contacts, wall_contacts);
 }
 
 void World::initContact(Contact& c, bool wall) const
@@ -270,20 +361,6 @@ double World::totalMass() const
     double m = 0.0;
     for (double mi : p_.mass) m += mi;
     return m;
-}
-
-void World::restoreClock(double time_s, int64_t step)
-{
-    time_s_ = time_s;
-    step_ = step;
-    for (size_t w = 0; w < walls_.size(); ++w) {
-        wall_state_[w] = wallStateAt(walls_[w], time_s_);
-        if (!wall_state_[w].active && wall_proxy_[w] >= 0) {
-            broadphase_.remove(wall_proxy_[w]);
-            wall_proxy_[w] = -1;
-            contacts_.dropWall(int(w));
-        }
-    }
 }
 
 } // namespace oh

@@ -61,8 +61,16 @@ public:
     double kineticEnergy() const;
     double totalMass() const;
 
-    /// Restores time and step counter (checkpoint/resume); the state itself is in particles().
-    void restoreClock(double time_s, int64_t step);
+    /// Adds particles during a run (pouring in layers). They must not overlap anything much.
+    void addParticles(const Particles& more);
+    /// Removes the particles for which remove[i] != 0 (a sink for discharged particles);
+    /// the others keep their order and contact history.
+    void removeParticles(const std::vector<uint8_t>& remove);
+
+    /// Puts the world in a saved state: clock, particles (all arrays), contact springs.
+    /// The contact lists must be sorted by (i, j), as contacts() keeps them.
+    void restore(double time_s, int64_t step, Particles particles,
+                 const std::vector<Contact>& particle_contacts, const std::vector<Contact>& wall_contacts);
 
 private:
     void kickDrift();
@@ -72,6 +80,11 @@ private:
     void rotationCap();
     void kick();
     void initContact(Contact& c, bool wall) const;
+    void setRotationLimits(size_t first);
+    TimeStepLimit lightestParticleLimit() const;
+    void checkTimeStep();
+    /// Rebuilds the tree and pair lists from scratch, then lays the saved springs back on.
+    void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history);
     [[noreturn]] void overlapBlowUp(int i, double overlap, double r, const char* with) const;
 
     ContactLaw law_;
