@@ -34,12 +34,38 @@ add_library(orehold_core STATIC
   adapters/wall_sensors.cpp
   adapters/walls.cpp
   adapters/world.cpp
+  adapters/world_state.cpp
 )
 target_include_directories(orehold_core PUBLIC adapters)
 target_link_libraries(orehold_core PUBLIC box2d::box2d Eigen3::Eigen fmt::fmt)
 
+include(app/output/outputs.cmake)
+
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The application layer: scenario files, the procedure runner, the subcommands. No physics.
+add_library(orehold_app STATIC
+  app/commands.cpp
+  app/run/derived.cpp
+  app/run/progress.cpp
+  app/run/run_checkpoint.cpp
+  app/run/run_outputs.cpp
+  app/run/runner.cpp
+  app/run/tilt_schedule.cpp
+  app/scenario/scenario.cpp
+  app/scenario/scenario_build.cpp
+  app/scenario/scenario_json.cpp
+  app/scenario/toml_reader.cpp
+  app/scenario/units.cpp
+)
+target_include_directories(orehold_app PUBLIC app)
+target_link_libraries(orehold_app PUBLIC orehold_core orehold_output tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json CLI11::CLI11)
+
 add_executable(orehold app/main.cpp)
-target_link_libraries(orehold PRIVATE orehold_core)
+target_link_libraries(orehold PRIVATE orehold_app)
 
 add_executable(orehold_bench tools/bench_settled_box.cpp)
 target_link_libraries(orehold_bench PRIVATE orehold_core)
@@ -49,13 +75,33 @@ if(OREHOLD_BUILD_TESTS)
   find_package(doctest REQUIRED)
   add_executable(orehold_tests
     tests/main.cpp
-    tests/test_contact_law.cpp
-    tests/test_two_discs.cpp
-    tests/test_disc_on_wall.cpp
-    tests/test_rolling.cpp
     tests/test_box.cpp
+    tests/test_contact_law.cpp
+    tests/test_disc_on_wall.cpp
+    tests/test_outputs.cpp
+    tests/test_rolling.cpp
+    tests/test_two_discs.cpp
   )
-  target_link_libraries(orehold_tests PRIVATE orehold_core doctest::doctest)
+  target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
+  target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             OREHOLD_BINARY="$<TARGET_FILE:orehold>")
   include(${doctest_DIR}/doctest.cmake)
   doctest_discover_tests(orehold_tests)
+
+  # Read-back with VTK's own reader. The python3 first on PATH (e.g. pyenv) may lack VTK while
+  # Debian's has python3-vtk9: take the first that imports it; without one the test fails.
+  set(OREHOLD_VTK_PYTHON /usr/bin/python3)
+  find_program(_orehold_path_python python3)
+  foreach(py ${_orehold_path_python} /usr/bin/python3)
+    execute_process(COMMAND ${py} -c "import vtkmodules.vtkIOXML, numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+    if(_rc EQUAL 0)
+      set(OREHOLD_VTK_PYTHON ${py})
+      break()
+    endif()
+  endforeach()
+  add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
+  target_link_libraries(write_sample_outputs PRIVATE orehold_output)
+  add_test(NAME vtk_readback
+           COMMAND ${OREHOLD_VTK_PYTHON} ${PROJECT_SOURCE_DIR}/tests/vtk_readback.py
+                   $<TARGET_FILE:write_sample_outputs> ${CMAKE_BINARY_DIR}/vtk_readback)
 endif()

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include <istream>
+#include <ostream>
+
 #include "errors.h"
 
 namespace oh {
@@ -85,6 +88,35 @@ WallProfile WallSensors::profile(int w, double t_s) const
     p.force_n = b.force * inv;
     p.window_s = t_s - t0_;
     return p;
+}
+
+void WallSensors::save(std::ostream& out) const
+{
+    auto put = [&](const auto& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); };
+    put(t0_), put(steps_), put(uint64_t(bins_.size()));
+    for (const Bins& b : bins_) {
+        put(uint64_t(b.fn.size()));
+        for (size_t k = 0; k < b.fn.size(); ++k) put(b.fn[k]), put(b.ft[k]), put(b.count[k]);
+        put(b.force), put(b.fn_total), put(b.ft_total);
+    }
+}
+
+void WallSensors::load(std::istream& in, const std::string& source)
+{
+    auto get = [&](auto& v) {
+        if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
+            throw SimulationError(fmt::format("{}: truncated sensor state", source));
+    };
+    uint64_t walls = 0;
+    get(t0_), get(steps_), get(walls);
+    if (walls != bins_.size()) throw SimulationError(fmt::format("{}: sensor state for {} walls, scenario has {}", source, walls, bins_.size()));
+    for (Bins& b : bins_) {
+        uint64_t n = 0;
+        get(n);
+        if (n != b.fn.size()) throw SimulationError(fmt::format("{}: sensor bins do not match the scenario", source));
+        for (size_t k = 0; k < n; ++k) get(b.fn[k]), get(b.ft[k]), get(b.count[k]);
+        get(b.force), get(b.fn_total), get(b.ft_total);
+    }
 }
 
 } // namespace oh

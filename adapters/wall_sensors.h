@@ -2,6 +2,8 @@
 // Wall-pressure sensors. Each wall is cut into bins along its length; every observed step each
 // particle-wall contact adds its force on the wall to the bin holding its contact point. Sums run
 // over an averaging window; pressure = mean force / (bin length x thickness). Sensors only read.
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "world.h"
@@ -36,6 +38,10 @@ public:
     /// Means over the window so far, for wall w.
     WallProfile profile(int w, double t_s) const;
     size_t wallCount() const { return bins_.size(); }
+
+    /// The running sums, for checkpoints (binary, this machine's layout).
+    void save(std::ostream& out) const;
+    void load(std::istream& in, const std::string& source);
 
 private:
     struct Bins {

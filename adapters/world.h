@@ -53,6 +53,9 @@ public:
     const std::vector<WallState>& wallStates() const { return wall_state_; }
     const ContactList& contacts() const { return contacts_; }
 
+    /// Prescribes a wall's motion from now on (events: removal, tilting). Times are absolute.
+    void setWallMotion(int wall, const WallMotionDef& motion) { walls_[wall].motion = motion; }
+
     /// The gravity vector may change during a run (tilting the hold by rotating gravity).
     void setGravity(const Vec2& g_m_s2) { gravity_ = g_m_s2; }
     const Vec2& gravity() const { return gravity_; }

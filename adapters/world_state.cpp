@@ -1,0 +1,92 @@
+#include "world_state.h"
+
+#include <cstring>
+#include <fmt/format.h>
+#include <istream>
+#include <ostream>
+
+#include "errors.h"
+
+namespace oh {
+namespace {
+
+constexpr char kMagic[16] = "orehold-state-1";
+
+template <class T>
+void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
+
+template <class T>
+void putArray(std::ostream& out, const std::vector<T>& v)
+{
+    put(out, uint64_t(v.size()));
+    out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+}
+
+struct Reader {
+    std::istream& in;
+    const std::string& source;
+    template <class T>
+    T get()
+    {
+        T v;
+        if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
+            throw SimulationError(fmt::format("{}: truncated state file", source));
+        return v;
+    }
+    template <class T>
+    void getArray(std::vector<T>& v, uint64_t expect_size, const char* what)
+    {
+        const uint64_t n = get<uint64_t>();
+        if (expect_size != UINT64_MAX && n != expect_size)
+            throw SimulationError(fmt::format("{}: {} has {} entries, expected {}", source, what, n, expect_size));
+        if (n > (uint64_t(1) << 32)) throw SimulationError(fmt::format("{}: corrupt {} count", source, what));
+        v.resize(n);
+        if (!in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))))
+            throw SimulationError(fmt::format("{}: truncated in {}", source, what));
+    }
+};
+
+} // namespace
+
+void writeWorldState(std::ostream& out, const World& w)
+{
+    out.write(kMagic, sizeof kMagic);
+    put(out, w.time());
+    put(out, w.stepCount());
+    const Particles& p = w.particles();
+    put(out, uint64_t(p.size()));
+    putArray(out, p.pos), putArray(out, p.vel), putArray(out, p.force), putArray(out, p.angle);
+    putArray(out, p.omega), putArray(out, p.torque), putArray(out, p.radius), putArray(out, p.mass);
+    putArray(out, p.inertia), putArray(out, p.m_lim), putArray(out, p.locked), putArray(out, p.contact_count);
+    putArray(out, w.contacts().particle);
+    putArray(out, w.contacts().wall);
+}
+
+void readWorldState(std::istream& in, World& w, const std::string& source)
+{
+    Reader r{in, source};
+    char magic[sizeof kMagic];
+    if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
+        throw SimulationError(fmt::format("{}: not an orehold state file (or another version)", source));
+    const double t = r.get<double>();
+    const int64_t step = r.get<int64_t>();
+    const uint64_t n = r.get<uint64_t>();
+    Particles p;
+    r.getArray(p.pos, n, "pos"), r.getArray(p.vel, n, "vel"), r.getArray(p.force, n, "force");
+    r.getArray(p.angle, n, "angle"), r.getArray(p.omega, n, "omega"), r.getArray(p.torque, n, "torque");
+    r.getArray(p.radius, n, "radius"), r.getArray(p.mass, n, "mass"), r.getArray(p.inertia, n, "inertia");
+    r.getArray(p.m_lim, n, "m_lim"), r.getArray(p.locked, n, "locked");
+    r.getArray(p.contact_count, n, "contact_count");
+    std::vector<Contact> pc, wc;
+    r.getArray(pc, UINT64_MAX, "particle contacts");
+    r.getArray(wc, UINT64_MAX, "wall contacts");
+    for (const Contact& c : pc)
+        if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || uint64_t(c.j) >= n)
+            throw SimulationError(fmt::format("{}: contact with a particle out of range", source));
+    for (const Contact& c : wc)
+        if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || size_t(c.j) >= w.walls().size())
+            throw SimulationError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
+    w.restore(t, step, std::move(p), pc, wc);
+}
+
+} // namespace oh

@@ -1,0 +1,18 @@
+#pragma once
+// Saving and restoring the dynamic state of a World (checkpoints). The file holds the clock, every
+// particle array and the springs of the touching contacts, in binary, exactly: a resumed run
+// reproduces the uninterrupted one bit for bit. Geometry, walls and the contact law are not in it:
+// they come from the scenario, which the checkpoint's folder keeps beside it.
+#include <iosfwd>
+
+#include "world.h"
+
+namespace oh {
+
+void writeWorldState(std::ostream& out, const World& world);
+
+/// Reads a state written by writeWorldState into `world` (built from the same scenario).
+/// Throws SimulationError naming `source` when the data is truncated or does not match.
+void readWorldState(std::istream& in, World& world, const std::string& source);
+
+} // namespace oh

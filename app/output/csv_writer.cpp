@@ -1,0 +1,71 @@
+#include "csv_writer.h"
+
+#include <fmt/format.h>
+#include <iterator>
+#include <stdexcept>
+
+namespace oh {
+
+namespace {
+
+/// A text field, quoted when it holds a separator, a quote or a line break (RFC 4180).
+std::string csvField(const std::string& text)
+{
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string out = "\"";
+    for (char ch : text) {
+        if (ch == '"') out += '"';
+        out += ch;
+    }
+    return out + '"';
+}
+
+} // namespace
+
+std::string wallProfileCsv(const World& w, const WallSensors& s, double t_s)
+{
+    std::string out = "wall,bin,centre_m,normal_pa,shear_pa,contacts,window_s\n";
+    for (size_t k = 0; k < s.wallCount(); ++k) {
+        const WallProfile p = s.profile(int(k), t_s);
+        const std::string name = csvField(w.walls()[k].name);
+        for (size_t b = 0; b < p.centre_m.size(); ++b)
+            fmt::format_to(std::back_inserter(out), "{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                           name, b, p.centre_m[b], p.normal_pa[b], p.shear_pa[b], p.contacts[b],
+                           p.window_s);
+    }
+    return out;
+}
+
+std::string particleStateCsv(const World& w)
+{
+    const Particles& p = w.particles();
+    std::string out = "id,x_m,y_m,vx_m_s,vy_m_s,angle_rad,omega_rad_s,radius_m,mass_kg_m,contacts\n";
+    for (size_t i = 0; i < p.size(); ++i)
+        fmt::format_to(std::back_inserter(out),
+                       "{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", i,
+                       p.pos[i].x(), p.pos[i].y(), p.vel[i].x(), p.vel[i].y(), p.angle[i], p.omega[i],
+                       p.radius[i], p.mass[i], p.contact_count[i]);
+    return out;
+}
+
+CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+void CsvTable::addRow(const std::vector<double>& values)
+{
+    if (values.size() != columns_.size())
+        throw std::invalid_argument(fmt::format("CsvTable: row of {} values for {} columns",
+                                                values.size(), columns_.size()));
+    auto out = std::back_inserter(body_);
+    for (size_t k = 0; k < values.size(); ++k) fmt::format_to(out, k ? ",{:.17g}" : "{:.17g}", values[k]);
+    body_ += '\n';
+    ++rows_;
+}
+
+std::string CsvTable::str() const
+{
+    std::string out;
+    for (size_t k = 0; k < columns_.size(); ++k) out += (k ? "," : "") + csvField(columns_[k]);
+    return out + '\n' + body_;
+}
+
+} // namespace oh

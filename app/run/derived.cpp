@@ -1,0 +1,73 @@
+#include "run/derived.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact_law/damping.h"
+#include "contact_law/restitution.h"
+
+namespace oh {
+
+double surfaceHeight(const World& w, double x0, double x1, double column_m)
+{
+    const int n = std::max(1, int((x1 - x0) / column_m));
+    std::vector<double> top(n, -INFINITY);
+    const Particles& p = w.particles();
+    for (size_t i = 0; i < p.size(); ++i) {
+        const int k = int((p.pos[i].x() - x0) / (x1 - x0) * n);
+        if (k >= 0 && k < n) top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
+    }
+    double sum = 0;
+    int used = 0;
+    for (double h : top)
+        if (std::isfinite(h)) sum += h, ++used;
+    return used ? sum / used : NAN;
+}
+
+nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
+{
+    const Particles& p = w.particles();
+    const ContactLaw& law = w.law();
+    const auto [m_min, m_max] = std::minmax_element(p.mass.begin(), p.mass.end());
+    const double k_t = law.kappa * law.k_n_pp;
+    const double m_eff = reducedMass(*m_min, *m_min);
+    double m_lim_min = INFINITY, m_lim_max = 0;
+    for (double m : p.m_lim) m_lim_min = std::min(m_lim_min, m), m_lim_max = std::max(m_lim_max, m);
+    // Cost estimate: the longest the procedure can take (every settle phase to settle_max).
+    const ProcedureDef& pr = s.procedure;
+    double events = 0;
+    for (const EventDef& e : pr.events) events = std::max(events, e.at_s + (e.type == "tilt" ? e.duration_s : 0));
+    const int settles = (s.fill.method == "layers" ? s.fill.layers : 1) + (pr.end == "settled");
+    const double sim_max = settles * pr.settle_max_s + events + pr.run_after_s + s.sensors.window_s;
+    const int n_total = scenarioParticleCount(s);
+    const double steps_max = sim_max / w.timeStep();
+    return {
+        {"particles", n_total},
+        {"particles_at_start", p.size()},
+        {"total_mass_kg_m", w.totalMass()},
+        {"particle_mass_kg_m", {*m_min, *m_max}},
+        {"k_n_particle_n_m", law.k_n_pp},
+        {"k_n_wall_n_m", law.k_n_pw},
+        {"k_t_particle_n_m", k_t},
+        {"stiffness_ratio", law.kappa},
+        {"damping_ratio_normal", law.zeta_n},
+        {"damping_ratio_tangential", law.zeta_t},
+        {"restitution_of_law", clampedRestitution(law.zeta_n)},
+        {"c_n_lightest_pair_n_s_m", dashpotCoefficient(law.zeta_n, m_eff, law.k_n_pp)},
+        {"c_t_lightest_pair_n_s_m", dashpotCoefficient(law.zeta_t, m_eff, k_t)},
+        {"friction_particle", law.mu_pp},
+        {"friction_wall", law.mu_pw},
+        {"rolling_model", s.world.contact.rolling},
+        {"m_lim_n_m_m", {std::isfinite(m_lim_min) ? m_lim_min : 0.0, m_lim_max}},
+        {"time_step_s", w.timeStep()},
+        {"critical_time_step_s", w.timeStepLimit().critical_s},
+        {"critical_normal_s", w.timeStepLimit().normal_s},
+        {"critical_tangential_s", std::isfinite(w.timeStepLimit().tangential_s) ? nlohmann::json(w.timeStepLimit().tangential_s) : nlohmann::json("none")},
+        {"critical_set_by", w.timeStepLimit().governing},
+        {"simulated_time_at_most_s", sim_max},
+        {"steps_at_most", steps_max},
+        {"estimated_wall_time_at_most_s", steps_max * n_total / kEstimatedParticleStepsPerS},
+    };
+}
+
+} // namespace oh

@@ -1,0 +1,114 @@
+// The files a run leaves in its folder. Each is written to a temporary name and renamed.
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "atomic_file.h"
+#include "csv_writer.h"
+#include "run/derived.h"
+#include "run/runner.h"
+#include "snapshot.h"
+#include "vtk_writer.h"
+
+namespace oh {
+namespace {
+
+std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
+
+} // namespace
+
+void Runner::writeFrame()
+{
+    const World& w = *world_;
+    const std::string stem = fmt::format("frame_{:05d}", clock_.frames);
+    if (sc_.output.vtk) {
+        std::filesystem::create_directories(inDir(opt_.out_dir, "frames"));
+        writeFileAtomically(inDir(opt_.out_dir, "frames/" + stem + "_particles.vtp"), particlesVtp(w));
+        writeFileAtomically(inDir(opt_.out_dir, "frames/" + stem + "_contacts.vtp"), contactsVtp(w));
+        frame_files_.emplace_back(w.time(), "frames/" + stem + "_particles.vtp");
+        writeFileAtomically(inDir(opt_.out_dir, "particles.pvd"), pvdCollection(frame_files_));
+    }
+    if (sc_.output.pictures) {
+        std::filesystem::create_directories(inDir(opt_.out_dir, "pictures"));
+        SnapshotDef d;
+        d.color_by = sc_.output.color_by;
+        renderSnapshot(w, d, inDir(opt_.out_dir, "pictures/" + stem + ".png"), "");
+    }
+    clock_.frames += 1;
+    clock_.next_frame_s += sc_.output.frame_every_s;
+}
+
+void Runner::writeResults() const
+{
+    const World& w = *world_;
+    const std::string& dir = opt_.out_dir;
+    writeFileAtomically(inDir(dir, "walls.csv"), wallProfileCsv(w, *sensors_, w.time()));
+    writeFileAtomically(inDir(dir, "series.csv"), series_.str());
+    writeFileAtomically(inDir(dir, "particles.csv"), particleStateCsv(w));
+    if (sc_.output.vtk) {
+        writeFileAtomically(inDir(dir, "final_particles.vtp"), particlesVtp(w));
+        writeFileAtomically(inDir(dir, "final_contacts.vtp"), contactsVtp(w));
+        writeFileAtomically(inDir(dir, "final_walls.vtp"), wallsVtp(w));
+        auto frames = frame_files_;
+        frames.emplace_back(w.time(), "final_particles.vtp");
+        writeFileAtomically(inDir(dir, "particles.pvd"), pvdCollection(frames));
+    }
+    if (sc_.output.pictures) {
+        SnapshotDef d;
+        d.color_by = sc_.output.color_by;
+        renderSnapshot(w, d, inDir(dir, "final.png"), inDir(dir, "final.svg"));
+    }
+
+    nlohmann::json walls = nlohmann::json::array();
+    Vec2 wall_force = Vec2::Zero();
+    for (size_t k = 0; k < w.walls().size(); ++k) {
+        const WallProfile p = sensors_->profile(int(k), w.time());
+        double sum = 0, len = 0;
+        for (size_t b = 0; b < p.normal_pa.size(); ++b)
+            if (p.contacts[b] > 0) sum += p.normal_pa[b], len += 1;
+        wall_force += p.force_n;
+        walls.push_back({{"name", w.walls()[k].name}, {"normal_force_n_m", p.normal_force_n},
+                         {"shear_force_n_m", p.shear_force_n}, {"force_n_m", {p.force_n.x(), p.force_n.y()}},
+                         {"mean_normal_pressure_pa", len > 0 ? sum / len : 0.0}});
+    }
+    const double weight = w.totalMass() * w.gravity().norm();
+    double x0 = INFINITY, x1 = -INFINITY;
+    for (const WallState& s : w.wallStates())
+        if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
+    const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
+    const double steps = double(clock_.steps_run);
+    nlohmann::json results = {
+        {"particles", w.particles().size()},
+        {"removed_particles", clock_.removed_particles},
+        {"total_mass_kg_m", w.totalMass()},
+        {"weight_n_m", weight},
+        {"surface_height_m", surface},
+        {"bulk_density_kg_m3", w.totalMass() / ((x1 - x0) * surface * sc_.sensors.walls.thickness_m)},
+        {"walls", walls},
+        {"force_balance", weight > 0 ? -(wall_force.dot(w.gravity().normalized()) * -1.0) / weight : 0.0},
+        {"kinetic_energy_j_m", w.kineticEnergy()},
+        {"window_s", sc_.sensors.window_s},
+    };
+    nlohmann::json timings = {
+        {"wall_seconds", clock_.wall_seconds},
+        {"steps", clock_.steps_run},
+        {"simulated_s", w.time()},
+        {"particle_steps_per_s", clock_.wall_seconds > 0 ? steps * double(w.particles().size()) / clock_.wall_seconds : 0.0},
+        {"settle_phases", clock_.settle_phases},
+        {"settle_phases_not_settled", clock_.settle_failures},
+        {"settle_time_s", clock_.settle_time_s},
+        {"settle_criterion", fmt::format("kinetic energy per particle < {:g} J/m (checked every {:g} s, "
+                                         "after at least {:g} s, at most {:g} s per phase)",
+                                         sc_.procedure.settle_energy_j_m, sc_.procedure.settle_check_s,
+                                         sc_.procedure.settle_min_s, sc_.procedure.settle_max_s)},
+        {"events_start_s", clock_.t0_s},
+    };
+    nlohmann::json summary = {{"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
+                              {"timings", timings}, {"results", results}};
+    writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");
+    if (!opt_.quiet)
+        fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
+                   "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,
+                   clock_.wall_seconds, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
+}
+
+} // namespace oh

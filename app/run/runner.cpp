@@ -1,0 +1,279 @@
+#include "run/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "errors.h"
+#include "run/progress.h"
+#include "run/tilt_schedule.h"
+
+namespace oh {
+namespace {
+
+double wallClock()
+{
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::vector<std::string> seriesColumns(const World& w)
+{
+    std::vector<std::string> cols = {"t_s", "kinetic_energy_j_m", "contacts", "particles", "phase"};
+    for (const WallDef& wd : w.walls()) {
+        cols.push_back(wd.name + "_fx_n_m");
+        cols.push_back(wd.name + "_fy_n_m");
+    }
+    return cols;
+}
+
+} // namespace
+
+Particles layerOf(const Particles& all, int k, int n)
+{
+    const size_t begin = all.size() * size_t(k) / size_t(n), end = all.size() * size_t(k + 1) / size_t(n);
+    Particles p;
+    for (size_t i = begin; i < end; ++i) p.addDisc(all.pos[i], all.radius[i], all.mass[i] / (M_PI * all.radius[i] * all.radius[i]));
+    return p;
+}
+
+Runner::Runner(ScenarioDef scenario, RunOptions opt) : Runner(std::move(scenario), std::move(opt), true) {}
+
+Runner Runner::resume(ScenarioDef scenario, RunOptions opt) { return Runner(std::move(scenario), std::move(opt), false); }
+
+Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
+    : sc_(std::move(scenario)), opt_(std::move(opt)), all_sites_(scenarioParticles(sc_)), series_({})
+{
+    const bool layered = sc_.fill.method == "layers";
+    const int layers = std::min<int>(sc_.fill.layers, int(all_sites_.size()));
+    world_ = std::make_unique<World>(sc_.world, layered ? layerOf(all_sites_, 0, layers) : all_sites_,
+                                     containerWalls(sc_));
+    sensors_ = std::make_unique<WallSensors>(*world_, sc_.sensors.walls);
+    series_ = CsvTable(seriesColumns(*world_));
+    if (fresh) {
+        std::error_code ec;
+        std::filesystem::create_directories(opt_.out_dir, ec);
+        if (ec) throw InputError(fmt::format("--out {}: cannot create the run folder ({})", opt_.out_dir, ec.message()));
+        sampleSeries();
+    } else {
+        readCheckpoint();
+    }
+}
+
+int Runner::run()
+{
+    session_start_wall_ = wallClock();
+    session_start_steps_ = clock_.steps_run;
+    const double wall_before = clock_.wall_seconds;
+    while (clock_.phase != Phase::done) {
+        if ((opt_.stop && opt_.stop->load()) || world_->time() >= opt_.stop_at_s) {
+            clock_.wall_seconds = wall_before + wallClock() - session_start_wall_;
+            writeCheckpoint();
+            if (!opt_.quiet) finishProgressLine();
+            fmt::print(stderr, "stopped at t = {:.4f} s (step {}); checkpoint written. Continue with: orehold resume {}\n",
+                       world_->time(), world_->stepCount(), opt_.out_dir);
+            return 130;
+        }
+        stepOnce();
+        if ((clock_.steps_run & 255) == 0) {
+            clock_.wall_seconds = wall_before + wallClock() - session_start_wall_;
+            progress(false);
+        }
+    }
+    clock_.wall_seconds = wall_before + wallClock() - session_start_wall_;
+    progress(true);
+    if (!opt_.quiet) finishProgressLine();
+    writeResults();
+    return 0;
+}
+
+void Runner::stepOnce()
+{
+    applyGravityTilt();
+    world_->step();
+    ++clock_.steps_run;
+    if (clock_.phase == Phase::measure) sensors_->observe(*world_);
+    const double t = world_->time(), half = 0.5 * world_->timeStep();
+    if (t >= clock_.next_series_s - half) {
+        removeSunkParticles();
+        sampleSeries();
+    }
+    if (t >= clock_.next_check_s - half) {
+        clock_.next_check_s += sc_.procedure.settle_check_s;
+        phaseLogic();
+    }
+    if (sc_.output.frame_every_s > 0 && t >= clock_.next_frame_s - half) writeFrame();
+    if (sc_.output.checkpoint_every_s > 0 && t >= clock_.next_checkpoint_s - half) {
+        if (clock_.next_checkpoint_s > 0) writeCheckpoint();
+        clock_.next_checkpoint_s += sc_.output.checkpoint_every_s;
+    }
+}
+
+bool Runner::settledNow() const
+{
+    const ProcedureDef& p = sc_.procedure;
+    const double age = world_->time() - clock_.phase_start_s;
+    return age >= p.settle_min_s && world_->kineticEnergy() / double(world_->particles().size()) < p.settle_energy_j_m;
+}
+
+/// Ends a settle phase when the criterion holds or settle_max ran out; true when it ended.
+bool Runner::settlePhaseOver()
+{
+    const bool timeout = world_->time() - clock_.phase_start_s >= sc_.procedure.settle_max_s;
+    if (!settledNow() && !timeout) return false;
+    clock_.settle_phases += 1;
+    clock_.settle_failures += !settledNow();
+    clock_.settle_time_s += world_->time() - clock_.phase_start_s;
+    return true;
+}
+
+void Runner::phaseLogic()
+{
+    const double t = world_->time();
+    switch (clock_.phase) {
+    case Phase::fill:
+        if (!settlePhaseOver()) return;
+        if (sc_.fill.method == "layers" && clock_.layers_added < std::min<int>(sc_.fill.layers, int(all_sites_.size()))) {
+            addNextLayer();
+            clock_.phase_start_s = t;
+        } else {
+            clock_.t0_s = t;
+            applyEvents(t);
+            clock_.phase = Phase::main;
+        }
+        return;
+    case Phase::main:
+        if (t < clock_.main_end_s - 0.5 * world_->timeStep()) return;
+        clock_.phase_start_s = t;
+        if (sc_.procedure.end == "settled") clock_.phase = Phase::final_settle;
+        else startMeasure();
+        return;
+    case Phase::final_settle:
+        if (settlePhaseOver()) startMeasure();
+        return;
+    case Phase::measure:
+        if (t >= clock_.phase_start_s + sc_.sensors.window_s - 0.5 * world_->timeStep()) clock_.phase = Phase::done;
+        return;
+    case Phase::done:
+        return;
+    }
+}
+
+void Runner::startMeasure()
+{
+    clock_.phase = Phase::measure;
+    clock_.phase_start_s = world_->time();
+    sensors_->reset(world_->time());
+    if (sc_.sensors.window_s == 0) clock_.phase = Phase::done;
+}
+
+void Runner::applyEvents(double t0)
+{
+    double end = t0;
+    for (const EventDef& e : sc_.procedure.events) {
+        if (e.type == "remove_wall") {
+            for (size_t w = 0; w < world_->walls().size(); ++w) {
+                if (world_->walls()[w].name != e.wall) continue;
+                WallMotionDef m = world_->walls()[w].motion;
+                m.removed_at_s = t0 + e.at_s;
+                world_->setWallMotion(int(w), m);
+            }
+            end = std::max(end, t0 + e.at_s);
+        } else {
+            end = std::max(end, t0 + e.at_s + e.duration_s);
+        }
+    }
+    const TiltSchedule tilt = tiltSchedule(sc_, t0, "walls");
+    if (!tilt.time_s.empty())
+        for (size_t w = 0; w < world_->walls().size(); ++w) {
+            WallMotionDef m = world_->walls()[w].motion;
+            m.pivot = tilt.pivot;
+            m.schedule_time_s = tilt.time_s;
+            m.schedule_angle_rad = tilt.angle_rad;
+            world_->setWallMotion(int(w), m);
+        }
+    clock_.main_end_s = end + sc_.procedure.run_after_s;
+}
+
+void Runner::applyGravityTilt()
+{
+    if (std::isnan(clock_.t0_s)) return;
+    const TiltSchedule tilt = tiltSchedule(sc_, clock_.t0_s, "gravity");
+    if (tilt.time_s.empty()) return;
+    const double a = -tilt.angleAt(world_->time() + world_->timeStep());
+    const Vec2 g0 = sc_.world.gravity_m_s2;
+    world_->setGravity(Vec2(std::cos(a) * g0.x() - std::sin(a) * g0.y(), std::sin(a) * g0.x() + std::cos(a) * g0.y()));
+}
+
+void Runner::addNextLayer()
+{
+    Particles layer = layerOf(all_sites_, clock_.layers_added, std::min<int>(sc_.fill.layers, int(all_sites_.size())));
+    const Particles& p = world_->particles();
+    double top = -INFINITY, bottom = INFINITY;
+    for (size_t i = 0; i < p.size(); ++i) top = std::max(top, p.pos[i].y() + p.radius[i]);
+    for (size_t i = 0; i < layer.size(); ++i) bottom = std::min(bottom, layer.pos[i].y() - layer.radius[i]);
+    // Pour from just above the pile: one largest diameter of free fall.
+    const double shift = std::min(0.0, top + 2.0 * largestRadius(sc_.sizes) - bottom);
+    for (Vec2& x : layer.pos) x.y() += shift;
+    world_->addParticles(layer);
+    clock_.layers_added += 1;
+}
+
+void Runner::removeSunkParticles()
+{
+    if (!std::isfinite(sc_.container.sink_below_m)) return;
+    const Particles& p = world_->particles();
+    std::vector<uint8_t> gone(p.size(), 0);
+    size_t n = 0;
+    for (size_t i = 0; i < p.size(); ++i) n += gone[i] = p.pos[i].y() < sc_.container.sink_below_m;
+    if (n == 0 || n == p.size()) return;
+    world_->removeParticles(gone);
+    clock_.removed_particles += int64_t(n);
+}
+
+void Runner::sampleSeries()
+{
+    const World& w = *world_;
+    std::vector<Vec2> f(w.walls().size(), Vec2::Zero());
+    for (const Contact& c : w.contacts().wall)
+        if (c.touching) f[c.j] -= c.f_n * c.normal + c.f_t * perp(c.normal);
+    std::vector<double> row = {w.time(), w.kineticEnergy(), double(w.contacts().touchingCount()),
+                               double(w.particles().size()), double(int(clock_.phase))};
+    for (const Vec2& v : f) row.push_back(v.x()), row.push_back(v.y());
+    series_.addRow(row);
+    clock_.next_series_s += sc_.output.series_every_s;
+}
+
+void Runner::progress(bool force)
+{
+    if (opt_.quiet) return;
+    const double now = wallClock();
+    const bool tty = isTerminal();
+    if (!force && now - last_progress_wall_ < (tty ? 0.2 : double(sc_.output.progress_every_s))) return;
+    last_progress_wall_ = now;
+    ProgressInfo info;
+    info.phase = phaseName(clock_.phase);
+    info.t_s = world_->time();
+    info.t_end_s = std::isnan(clock_.main_end_s) ? NAN : clock_.main_end_s + sc_.sensors.window_s;
+    const double elapsed = now - session_start_wall_;
+    info.steps_per_s = elapsed > 0 ? double(clock_.steps_run - session_start_steps_) / elapsed : 0;
+    info.dt_s = world_->timeStep();
+    info.kinetic_energy_j_m = world_->kineticEnergy();
+    info.particles = world_->particles().size();
+    printProgress(info, tty);
+}
+
+const char* phaseName(Phase p)
+{
+    switch (p) {
+    case Phase::fill: return "settling";
+    case Phase::main: return "events";
+    case Phase::final_settle: return "final settle";
+    case Phase::measure: return "measuring";
+    case Phase::done: return "done";
+    }
+    return "?";
+}
+
+} // namespace oh

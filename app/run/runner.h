@@ -1,0 +1,91 @@
+#pragma once
+// Carries out a scenario's procedure on a World: fill (at once or in layers, each settled),
+// events (remove a wall, tilt by walls or by gravity), an optional final settle, and a measuring
+// window in which the wall sensors average. Writes the run folder (run_outputs.cpp) and
+// checkpoints (run_checkpoint.cpp), from which `orehold resume` continues bit for bit.
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "csv_writer.h"
+#include "scenario/scenario.h"
+#include "wall_sensors.h"
+#include "world.h"
+
+namespace oh {
+
+enum class Phase : int32_t { fill = 0, main = 1, final_settle = 2, measure = 3, done = 4 };
+
+/// Everything besides the World that a checkpoint must carry. Plain data, saved as is.
+struct RunClock {
+    Phase phase = Phase::fill;
+    int32_t layers_added = 1;
+    double phase_start_s = 0;       ///< start of the current settle or measure phase
+    double t0_s = NAN;              ///< end of filling: events are timed from here
+    double main_end_s = NAN;
+    double next_check_s = 0, next_series_s = 0, next_frame_s = 0, next_checkpoint_s = 0;
+    int32_t frames = 0;
+    int32_t settle_phases = 0;
+    int32_t settle_failures = 0;    ///< settle phases that hit settle_max
+    double settle_time_s = 0;       ///< simulated time spent settling, all phases
+    int64_t removed_particles = 0;  ///< taken out by the sink
+    double wall_seconds = 0;        ///< spent so far, across resumes
+    int64_t steps_run = 0;
+};
+
+struct RunOptions {
+    std::string out_dir;
+    const std::atomic<bool>* stop = nullptr; ///< set by SIGINT/SIGTERM
+    double stop_at_s = INFINITY;             ///< act as if stopped at this simulated time (tests)
+    bool quiet = false;
+};
+
+class Runner {
+public:
+    /// A fresh run of `scenario` (already loaded) into opt.out_dir.
+    Runner(ScenarioDef scenario, RunOptions opt);
+    /// Continues the run in opt.out_dir from its checkpoint (scenario as saved in that folder).
+    static Runner resume(ScenarioDef scenario, RunOptions opt);
+
+    /// Runs to the end or to a stop; returns the process exit code (0, or 130 when stopped).
+    int run();
+
+private:
+    Runner(ScenarioDef scenario, RunOptions opt, bool fresh);
+    void stepOnce();
+    void phaseLogic();
+    bool settledNow() const;
+    bool settlePhaseOver();
+    void applyEvents(double t0);
+    void startMeasure();
+    void addNextLayer();
+    void applyGravityTilt();
+    void removeSunkParticles();
+    void sampleSeries();
+    void writeFrame();
+    void writeCheckpoint() const;
+    void readCheckpoint();
+    void writeResults() const;
+    void progress(bool force);
+
+    ScenarioDef sc_;
+    RunOptions opt_;
+    Particles all_sites_;               ///< every particle at its lattice place (layers come from here)
+    std::unique_ptr<World> world_;
+    std::unique_ptr<WallSensors> sensors_;
+    CsvTable series_;
+    std::vector<std::pair<double, std::string>> frame_files_;
+    RunClock clock_;
+    double last_progress_wall_ = -1e9;
+    double session_start_wall_ = 0;
+    int64_t session_start_steps_ = 0;
+};
+
+const char* phaseName(Phase p);
+
+/// The layer of all_sites that comes in as number k of n (k = 0 first).
+Particles layerOf(const Particles& all_sites, int k, int n);
+
+} // namespace oh

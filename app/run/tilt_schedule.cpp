@@ -1,0 +1,41 @@
+#include "run/tilt_schedule.h"
+
+#include <algorithm>
+
+namespace oh {
+
+double TiltSchedule::angleAt(double t) const
+{
+    if (time_s.empty() || t <= time_s.front()) return angle_rad.empty() ? 0.0 : angle_rad.front();
+    if (t >= time_s.back()) return angle_rad.back();
+    const size_t k = std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin();
+    const double u = (t - time_s[k - 1]) / (time_s[k] - time_s[k - 1]);
+    return angle_rad[k - 1] + u * (angle_rad[k] - angle_rad[k - 1]);
+}
+
+TiltSchedule tiltSchedule(const ScenarioDef& s, double t0, const std::string& method)
+{
+    std::vector<const EventDef*> tilts;
+    for (const EventDef& e : s.procedure.events)
+        if (e.type == "tilt" && e.method == method) tilts.push_back(&e);
+    std::stable_sort(tilts.begin(), tilts.end(), [](auto* a, auto* b) { return a->at_s < b->at_s; });
+    TiltSchedule out;
+    // Default pivot: the bottom centre of the container.
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY;
+    for (const WallDef& w : containerWalls(s))
+        for (const Vec2& p : {w.p0, w.p1}) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y());
+    out.pivot = Vec2(0.5 * (x0 + x1), y0);
+    double angle = 0.0;
+    for (const EventDef* e : tilts) {
+        if (e->pivot_given) out.pivot = e->pivot;
+        const double start = std::max(t0 + e->at_s, out.time_s.empty() ? t0 : out.time_s.back());
+        out.time_s.push_back(start);
+        out.angle_rad.push_back(angle);
+        out.time_s.push_back(start + e->duration_s);
+        out.angle_rad.push_back(e->angle_rad);
+        angle = e->angle_rad;
+    }
+    return out;
+}
+
+} // namespace oh

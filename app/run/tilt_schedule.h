@@ -1,0 +1,20 @@
+#pragma once
+// The container's tilt as a piecewise-linear angle schedule built from the tilt events: each
+// event ramps from the previous angle to its own over its duration, starting `at` after t0.
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace oh {
+
+struct TiltSchedule {
+    std::vector<double> time_s, angle_rad; ///< knots, absolute times
+    Vec2 pivot = Vec2::Zero();             ///< tilt by walls: about this point
+    double angleAt(double t) const;
+};
+
+/// The tilt events of one method ("walls" or "gravity"), timed from t0.
+TiltSchedule tiltSchedule(const ScenarioDef& s, double t0, const std::string& method);
+
+} // namespace oh

@@ -1,0 +1,229 @@
+#include "scenario/scenario.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact_law/contact_law.h"
+#include "errors.h"
+#include "scenario/toml_reader.h"
+
+namespace oh {
+namespace {
+
+constexpr double kInf = INFINITY;
+constexpr double kDeg = M_PI / 180.0;
+
+/// Puts "a.b.c = value" (value in TOML syntax) into the root table, creating tables on the way.
+void applyOverride(toml::table& root, const std::string& file, const std::string& kv)
+{
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError(fmt::format("{} (--set): '{}': expected key=value, e.g. contact.friction_particle='\"20 deg\"'", file, kv));
+    const std::string key = kv.substr(0, eq);
+    const std::string value = kv.substr(eq + 1);
+    toml::table parsed;
+    try {
+        parsed = toml::parse("v = " + value);
+    } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{} (--set): {}: value '{}' is not TOML ({}); strings need quotes, "
+                                     "e.g. --set {}='\"20 deg\"'", file, key, value, e.description(), key));
+    }
+    toml::table* t = &root;
+    size_t start = 0;
+    for (size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+        const std::string part = key.substr(start, dot - start);
+        if (!t->contains(part)) t->insert(part, toml::table{});
+        t = (*t)[part].as_table();
+        if (!t) throw InputError(fmt::format("{} (--set): {}: '{}' is not a table", file, key, part));
+    }
+    t->insert_or_assign(key.substr(start), *parsed.get("v"));
+}
+
+void readMaterial(Section s, MaterialDef& m, WallMaterialDef& w)
+{
+    m.density_kg_m3 = s.quantity("density", Dim::density, m.density_kg_m3, 1e-6, 1e6, "> 0 kg/m3");
+    m.youngs_modulus_pa = s.quantity("youngs_modulus", Dim::pressure, m.youngs_modulus_pa, 1.0, 1e13, "1 Pa to 10000 GPa");
+    m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio, -0.999, 0.499, "(-1, 0.5)");
+    if (s.has("wall_youngs_modulus"))
+        w.youngs_modulus_pa = s.quantity("wall_youngs_modulus", Dim::pressure, kInf, 1.0, 1e13, "1 Pa to 10000 GPa (omit for rigid walls)");
+    w.poisson_ratio = s.number("wall_poisson_ratio", w.poisson_ratio, -0.999, 0.499, "(-1, 0.5)");
+    s.finish();
+}
+
+void readContact(Section s, ContactLawDef& c)
+{
+    c.normal = s.choice("normal", c.normal, normalModelNames());
+    if (c.normal == "hooke")
+        c.normal_stiffness_n_m = s.quantity("normal_stiffness", Dim::pressure, 0, 1e-6, 1e15,
+                                            "> 0 (N/m per metre of thickness, i.e. Pa)");
+    c.damping = s.choice("damping", c.damping, dampingModelNames());
+    c.damping_ratio = s.number("damping_ratio", c.damping_ratio, 0, 1e3, "[0, 1000]");
+    c.restitution = s.number("restitution", c.restitution, 1e-6, 1, "[1e-6, 1]");
+    c.tangential_damping_ratio = s.number("tangential_damping_ratio", c.tangential_damping_ratio, 0, 1e3, "[0, 1000]");
+    c.tangential = s.choice("tangential", c.tangential, tangentialModelNames());
+    c.stiffness_ratio = s.number("stiffness_ratio", c.stiffness_ratio, -1, 10, "(0, 10], or -1 for Mindlin's 2(1-nu)/(2-nu)");
+    c.slip_reset = s.choice("slip_reset", c.slip_reset, slipResetNames());
+    c.friction_particle_deg = s.quantity("friction_particle", Dim::angle, c.friction_particle_deg * kDeg, 0,
+                                         std::nextafter(90 * kDeg, 0.0), "[0, 90) deg") / kDeg;
+    c.friction_wall_deg = s.quantity("friction_wall", Dim::angle, c.friction_wall_deg * kDeg, 0,
+                                     std::nextafter(90 * kDeg, 0.0), "[0, 90) deg") / kDeg;
+    c.rolling = s.choice("rolling", c.rolling, rollingModelNames());
+    c.rolling_limit_mgr = s.number("rolling_limit", c.rolling_limit_mgr, 0, 1e3, "[0, 1000] (units of m g r)");
+    c.rolling_friction = s.number("rolling_friction", c.rolling_friction, 0, 10, "[0, 10]");
+    c.rolling_damping_ratio = s.number("rolling_damping_ratio", c.rolling_damping_ratio, 0, 1e3, "[0, 1000]");
+    s.finish();
+}
+
+void readParticles(Section s, ScenarioDef& sc)
+{
+    s.choice("shape", "disc", {"disc"});
+    SizeDistributionDef& d = sc.sizes;
+    if (s.has("radii")) {
+        d.radii_m = s.quantities("radii", Dim::length, 1e-9, 10, "> 0 mm");
+        d.fractions = s.numbers("fractions", 0, 1, "[0, 1]");
+        if (d.fractions.size() != d.radii_m.size())
+            s.fail("fractions", fmt::format("{} fractions for {} radii (need one each, summing to 1)",
+                                            d.fractions.size(), d.radii_m.size()));
+        double sum = 0;
+        for (double f : d.fractions) sum += f;
+        if (std::abs(sum - 1) > 1e-6) s.fail("fractions", fmt::format("sum to {} (allowed: 1)", sum));
+    } else {
+        d.r_min_m = s.quantity("radius_min", Dim::length, d.r_min_m, 1e-9, 10, "> 0 mm");
+        d.r_max_m = s.quantity("radius_max", Dim::length, d.r_max_m, 1e-9, 10, "> 0 mm");
+        if (d.r_max_m < d.r_min_m) s.fail("radius_max", "is smaller than radius_min");
+        d.classes = int(s.integer("classes", d.classes, 1, 1000));
+    }
+    FillDef& f = sc.fill;
+    f.count = int(s.integer("count", 0, 0, 10'000'000));
+    f.fill_height_m = s.quantity("fill_height", Dim::length, 0, 0, 1e3, ">= 0 mm");
+    if (f.count == 0 && f.fill_height_m == 0) f.count = 2800;
+    if (f.count > 0 && f.fill_height_m > 0) s.fail("fill_height", "give either count or fill_height, not both");
+    f.method = s.choice("fill", f.method, {"lattice", "layers"});
+    f.layers = int(s.integer("layers", f.layers, 1, 1000));
+    f.fill_top_m = s.quantity("fill_top", Dim::length, 0, 0, 1e3, ">= 0 mm (0: automatic)");
+    f.packing_fraction = s.number("packing_fraction", f.packing_fraction, 0.1, 0.907, "[0.1, 0.907]");
+    s.finish();
+}
+
+void readContainer(Section s, ContainerDef& c)
+{
+    c.type = s.choice("type", c.type, {"box", "segments"});
+    if (c.type == "box") {
+        c.width_m = s.quantity("width", Dim::length, c.width_m, 1e-6, 1e3, "> 0 mm");
+        c.height_m = s.quantity("height", Dim::length, c.height_m, 1e-6, 1e3, "> 0 mm");
+        c.top = s.flag("top", c.top);
+    } else {
+        for (Section w : s.sections("walls")) {
+            WallDef wd;
+            wd.name = w.text("name", fmt::format("wall{}", c.segments.size()));
+            wd.p0 = w.point("from", Vec2::Zero());
+            wd.p1 = w.point("to", Vec2::Zero());
+            if ((wd.p1 - wd.p0).norm() <= 0) w.fail("to", "a wall needs two different end points");
+            w.finish();
+            c.segments.push_back(wd);
+        }
+        if (c.segments.empty()) s.fail("walls", "type = \"segments\" needs at least one [[container.walls]]");
+    }
+    c.sink_below_m = s.quantity("sink_below", Dim::length, c.sink_below_m, -1e3, 1e3, "-1000 m to 1000 m");
+    s.finish();
+}
+
+void readProcedure(Section s, ProcedureDef& p, const ScenarioDef& sc)
+{
+    p.settle_energy_j_m = s.quantity("settle_energy", Dim::energy_per_length, p.settle_energy_j_m, 0, 1e3, ">= 0 J/m per particle");
+    p.settle_check_s = s.quantity("settle_check", Dim::time, p.settle_check_s, 1e-6, 1e3, "> 0 s");
+    p.settle_min_s = s.quantity("settle_min", Dim::time, p.settle_min_s, 0, 1e6, ">= 0 s");
+    p.settle_max_s = s.quantity("settle_max", Dim::time, p.settle_max_s, 0, 1e6, ">= 0 s");
+    p.run_after_s = s.quantity("run_after", Dim::time, p.run_after_s, 0, 1e6, ">= 0 s");
+    p.end = s.choice("end", p.end, {"time", "settled"});
+    for (Section e : s.sections("events")) {
+        EventDef ev;
+        ev.type = e.choice("type", "", {"remove_wall", "tilt"});
+        ev.at_s = e.quantity("at", Dim::time, 0, 0, 1e6, ">= 0 s after settling");
+        if (ev.type == "remove_wall") {
+            ev.wall = e.text("wall", "");
+            bool known = false;
+            for (const WallDef& w : containerWalls(sc)) known |= w.name == ev.wall;
+            if (!known) e.fail("wall", fmt::format("no wall named \"{}\" in the container", ev.wall));
+        } else {
+            ev.angle_rad = e.quantity("angle", Dim::angle, 0, -M_PI / 2, M_PI / 2, "-90 to 90 deg");
+            ev.duration_s = e.quantity("duration", Dim::time, ev.duration_s, 1e-6, 1e6, "> 0 s");
+            ev.method = e.choice("method", ev.method, {"walls", "gravity"});
+            ev.pivot_given = e.has("pivot");
+            ev.pivot = e.point("pivot", Vec2::Zero());
+        }
+        e.finish();
+        p.events.push_back(ev);
+    }
+    s.finish();
+}
+
+void readSensors(Section s, SensorsDef& d)
+{
+    d.walls.bins = int(s.integer("bins", d.walls.bins, 1, 100000));
+    d.walls.bin_length_m = s.quantity("bin_length", Dim::length, 0, 0, 1e3, ">= 0 mm (0: use bins)");
+    d.walls.thickness_m = s.quantity("thickness", Dim::length, d.walls.thickness_m, 1e-9, 1e3, "> 0 m");
+    d.window_s = s.quantity("window", Dim::time, d.window_s, 0, 1e6, ">= 0 s");
+    s.finish();
+}
+
+void readOutput(Section s, OutputDef& o)
+{
+    o.series_every_s = s.quantity("series_every", Dim::time, o.series_every_s, 1e-9, 1e6, "> 0 s");
+    o.frame_every_s = s.quantity("frame_every", Dim::time, o.frame_every_s, 0, 1e6, ">= 0 s (0: final frame only)");
+    o.vtk = s.flag("vtk", o.vtk);
+    o.pictures = s.flag("pictures", o.pictures);
+    o.color_by = s.choice("color_by", o.color_by, {"speed", "contact_count", "locked", "radius", "force"});
+    o.checkpoint_every_s = s.quantity("checkpoint_every", Dim::time, o.checkpoint_every_s, 0, 1e6, ">= 0 s (0: on a signal only)");
+    o.progress_every_s = int(s.integer("progress_every", o.progress_every_s, 1, 3600));
+    s.finish();
+}
+
+void readTimeStep(Section s, WorldDef& w)
+{
+    w.time_step_safety = s.number("safety", w.time_step_safety, 1e-6, 1, "(0, 1]");
+    w.time_step_s = s.quantity("value", Dim::time, 0, 1e-15, 1, "> 0 s (omit to use safety x critical)");
+    w.max_overlap_fraction = s.number("max_overlap", w.max_overlap_fraction, 1e-3, 1, "[0.001, 1] of the smaller radius");
+    s.finish();
+}
+
+} // namespace
+
+ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides)
+{
+    toml::table root;
+    try {
+        root = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        if (e.source().begin.line == 0)
+            throw InputError(fmt::format("{}: cannot read the scenario ({})", path, e.description()));
+        throw InputError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
+    }
+    for (const std::string& kv : overrides) applyOverride(root, path, kv);
+
+    ScenarioDef sc;
+    sc.file = path;
+    Section top(&root, "", std::make_shared<const std::string>(path), toml::source_region{});
+    sc.title = top.text("title", path);
+    sc.seed = uint64_t(top.integer("seed", 1, 0, INT64_MAX));
+    sc.world.gravity_m_s2 = Vec2(0, -top.quantity("gravity", Dim::acceleration, 9.81, 0, 1e4, "0 to 10000 m/s2"));
+    readMaterial(top.section("material"), sc.world.material, sc.world.wall_material);
+    readContact(top.section("contact"), sc.world.contact);
+    readParticles(top.section("particles"), sc);
+    readContainer(top.section("container"), sc.container);
+    readProcedure(top.section("procedure"), sc.procedure, sc);
+    readSensors(top.section("sensors"), sc.sensors);
+    readOutput(top.section("output"), sc.output);
+    readTimeStep(top.section("time_step"), sc.world);
+    top.finish();
+    // Cross-checks that need several sections: the law (its own messages) and the fill.
+    try {
+        resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
+        scenarioParticles(sc);
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {}", path, e.what()));
+    }
+    return sc;
+}
+
+} // namespace oh

@@ -1,0 +1,99 @@
+#pragma once
+// A scenario: what a .toml file describes, with the paper's defaults filled in. loadScenario()
+// reads and validates it; buildWorld() turns it into a World. The procedure (fill, settle, events,
+// measure) is carried out by the runner (app/run/).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "packing.h"
+#include "wall_sensors.h"
+#include "world.h"
+
+namespace oh {
+
+struct ContainerDef {
+    std::string type = "box";     ///< box | segments
+    double width_m = 0.4;         ///< box: the paper's 400 x 450 mm
+    double height_m = 0.45;
+    bool top = false;
+    std::vector<WallDef> segments; ///< type = segments (a hold section)
+    /// Particles whose centre falls below this height are taken out (discharge); -inf: never.
+    double sink_below_m = -INFINITY;
+};
+
+struct FillDef {
+    std::string method = "lattice"; ///< lattice (all released at once) | layers (poured, each settled)
+    int count = 0;                  ///< particles; 0 means: from fill_height
+    double fill_height_m = 0;       ///< target settled height, used when count == 0
+    int layers = 4;                 ///< method = layers
+    double fill_top_m = 0;          ///< top of the region the lattice is laid out in (0: automatic)
+    double packing_fraction = 0.82; ///< settled 2D packing, to turn fill_height into a count
+};
+
+struct EventDef {
+    std::string type;              ///< remove_wall | tilt
+    double at_s = 0;               ///< after the end of settling
+    std::string wall;              ///< remove_wall
+    double angle_rad = 0;          ///< tilt: final angle, counter-clockwise positive
+    double duration_s = 5;         ///< tilt: ramp time (the paper: about 5 s)
+    std::string method = "walls";  ///< tilt: walls (rotate the container) | gravity (rotate g)
+    Vec2 pivot = Vec2::Zero();     ///< tilt by walls: the pivot (default: bottom centre)
+    bool pivot_given = false;
+};
+
+struct ProcedureDef {
+    double settle_energy_j_m = 1e-9; ///< settled when kinetic energy per particle is below this
+    double settle_check_s = 0.01;    ///< how often the criterion is checked (simulated time)
+    double settle_min_s = 0.1;
+    double settle_max_s = 5.0;       ///< a settle phase that has not met the criterion by then ends anyway (reported)
+    std::vector<EventDef> events;
+    double run_after_s = 0.5;        ///< after the last event ends
+    std::string end = "time";        ///< time | settled (then also wait for motion to stop)
+};
+
+struct SensorsDef {
+    WallSensorDef walls;
+    double window_s = 0.2;           ///< averaging window at the end of the run
+};
+
+struct OutputDef {
+    double series_every_s = 0.01;    ///< time series sampling
+    double frame_every_s = 0;        ///< ParaView + picture frames; 0: only the final state
+    bool vtk = true;
+    bool pictures = true;
+    std::string color_by = "speed";
+    double checkpoint_every_s = 0;   ///< simulated seconds between checkpoints; 0: only on a signal
+    int progress_every_s = 5;        ///< wall seconds between plain progress lines (not a tty)
+};
+
+struct ScenarioDef {
+    std::string file;
+    std::string title;
+    uint64_t seed = 1;
+    WorldDef world;
+    SizeDistributionDef sizes;
+    FillDef fill;
+    ContainerDef container;
+    ProcedureDef procedure;
+    SensorsDef sensors;
+    OutputDef output;
+};
+
+/// Reads a scenario; `overrides` are "key=value" strings (--set), value in TOML syntax.
+/// Throws InputError naming file, line, key and allowed range.
+ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides);
+
+/// The container's walls as the World gets them (box side walls reach fill_top).
+std::vector<WallDef> containerWalls(const ScenarioDef& s);
+/// All particles of the scenario at their lattice places (layers are cut from them by the runner).
+Particles scenarioParticles(const ScenarioDef& s);
+/// The particle count the scenario asks for (from count or fill_height).
+int scenarioParticleCount(const ScenarioDef& s);
+
+/// The scenario with every default filled in, for summary.json.
+nlohmann::json scenarioJson(const ScenarioDef& s);
+
+} // namespace oh

@@ -1,0 +1,136 @@
+// From a ScenarioDef to the World's inputs: the container's walls and the initial particles.
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "errors.h"
+#include "scenario/scenario.h"
+
+namespace oh {
+namespace {
+
+struct Region {
+    double x0, x1, y0, y1;
+};
+
+/// The box the lattice is laid out in: the container's extent, up to fill_top.
+Region fillRegion(const ScenarioDef& s, double fill_top)
+{
+    if (s.container.type == "box") return {0.0, s.container.width_m, 0.0, fill_top};
+    Region r{INFINITY, -INFINITY, INFINITY, -INFINITY};
+    for (const WallDef& w : s.container.segments)
+        for (const Vec2& p : {w.p0, w.p1}) {
+            r.x0 = std::min(r.x0, p.x()), r.x1 = std::max(r.x1, p.x());
+            r.y0 = std::min(r.y0, p.y()), r.y1 = std::max(r.y1, p.y());
+        }
+    if (fill_top > 0) r.y1 = fill_top;
+    return r;
+}
+
+double meanSquaredRadius(const SizeDistributionDef& d)
+{
+    double sum = 0;
+    if (!d.radii_m.empty()) {
+        for (size_t k = 0; k < d.radii_m.size(); ++k) sum += d.fractions[k] * d.radii_m[k] * d.radii_m[k];
+        return sum;
+    }
+    if (d.classes == 1) return d.r_min_m * d.r_min_m;
+    for (int k = 0; k < d.classes; ++k) {
+        const double r = d.r_min_m + k * (d.r_max_m - d.r_min_m) / (d.classes - 1);
+        sum += r * r;
+    }
+    return sum / d.classes;
+}
+
+double latticeCell(const ScenarioDef& s) { return 2.0 * largestRadius(s.sizes) * 1.05; }
+
+/// Lattice height needed for the particle count in a box (rows of the fill lattice).
+double boxFillTop(const ScenarioDef& s)
+{
+    if (s.fill.fill_top_m > 0) return s.fill.fill_top_m;
+    const double cell = latticeCell(s);
+    const int cols = std::max(1, int(std::floor(s.container.width_m / cell)));
+    const int rows = (scenarioParticleCount(s) + cols - 1) / cols;
+    return std::max(s.container.height_m, (rows + 1) * cell);
+}
+
+/// Does the disc (c, r) sit inside the segments: walls below, left and right of it, none crossed?
+bool enclosed(const std::vector<WallDef>& walls, const Vec2& c, double r)
+{
+    bool below = false, left = false, right = false;
+    for (const WallDef& w : walls) {
+        const Vec2 ab = w.p1 - w.p0;
+        const double s = std::clamp((c - w.p0).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        if ((w.p0 + s * ab - c).norm() < r) return false;
+        // Crossings of the rays from c going down, left and right.
+        const double lo_x = std::min(w.p0.x(), w.p1.x()), hi_x = std::max(w.p0.x(), w.p1.x());
+        if (ab.x() != 0 && c.x() >= lo_x && c.x() <= hi_x) {
+            const double y = w.p0.y() + (c.x() - w.p0.x()) * ab.y() / ab.x();
+            below |= y < c.y();
+        }
+        const double lo_y = std::min(w.p0.y(), w.p1.y()), hi_y = std::max(w.p0.y(), w.p1.y());
+        if (ab.y() != 0 && c.y() >= lo_y && c.y() <= hi_y) {
+            const double x = w.p0.x() + (c.y() - w.p0.y()) * ab.x() / ab.y();
+            left |= x < c.x();
+            right |= x > c.x();
+        }
+    }
+    return below && left && right;
+}
+
+} // namespace
+
+int scenarioParticleCount(const ScenarioDef& s)
+{
+    if (s.fill.count > 0) return s.fill.count;
+    const Region r = fillRegion(s, 0.0);
+    const double area = (r.x1 - r.x0) * s.fill.fill_height_m;
+    return std::max(1, int(std::lround(s.fill.packing_fraction * area / (M_PI * meanSquaredRadius(s.sizes)))));
+}
+
+std::vector<WallDef> containerWalls(const ScenarioDef& s)
+{
+    if (s.container.type != "box") return s.container.segments;
+    // Side walls reach the top of the fill lattice, so that a loose lattice taller than the box
+    // stays contained while it settles; above the settled surface they carry nothing.
+    const double w = s.container.width_m, h = s.container.height_m;
+    const double side = s.container.top ? h : boxFillTop(s);
+    std::vector<WallDef> walls = {{"bottom", Vec2(0, 0), Vec2(w, 0), {}},
+                                  {"left", Vec2(0, 0), Vec2(0, side), {}},
+                                  {"right", Vec2(w, 0), Vec2(w, side), {}}};
+    if (s.container.top) walls.push_back({"top", Vec2(0, h), Vec2(w, h), {}});
+    return walls;
+}
+
+Particles scenarioParticles(const ScenarioDef& s)
+{
+    const int n = scenarioParticleCount(s);
+    const double top = s.container.type == "box" ? (s.container.top ? s.container.height_m : boxFillTop(s))
+                                                 : s.fill.fill_top_m;
+    const Region r = fillRegion(s, top);
+    LatticeFillDef f;
+    f.x_min_m = r.x0, f.x_max_m = r.x1, f.y_min_m = r.y0, f.y_max_m = r.y1;
+    f.seed = s.seed;
+    f.density_kg_m3 = s.world.material.density_kg_m3;
+    Particles sites;
+    try {
+        sites = latticeFill(f, s.sizes);
+    } catch (const InputError&) {
+        sites = Particles();
+    }
+    const std::vector<WallDef> walls = containerWalls(s);
+    Particles p;
+    for (size_t i = 0; i < sites.size() && p.size() < size_t(n); ++i)
+        if (enclosed(walls, sites.pos[i], sites.radius[i])) p.addDisc(sites.pos[i], sites.radius[i], f.density_kg_m3);
+    if (p.size() == 0 && s.container.type != "box")
+        throw InputError("container.walls: the walls enclose no room for particles in the fill region (each "
+                         "particle needs a wall below it and on both sides; check the segments close the hold)");
+    if (p.size() < size_t(n))
+        throw InputError(fmt::format(
+            "particles.count = {}: more particles than fit inside the container on the fill lattice "
+            "(room for {} below {:.4g} mm; allowed: 1 to {}; raise particles.fill_top or the walls)",
+            n, p.size(), r.y1 * 1e3, p.size()));
+    return p;
+}
+
+} // namespace oh

@@ -1,0 +1,60 @@
+// The scenario echoed with every default filled in (summary.json), in SI units with the unit in
+// each key name.
+#include "scenario/scenario.h"
+
+namespace oh {
+namespace {
+
+nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
+
+} // namespace
+
+nlohmann::json scenarioJson(const ScenarioDef& s)
+{
+    using nlohmann::json;
+    const ContactLawDef& c = s.world.contact;
+    json walls = json::array();
+    for (const WallDef& w : containerWalls(s)) walls.push_back({{"name", w.name}, {"from_m", point(w.p0)}, {"to_m", point(w.p1)}});
+    json events = json::array();
+    for (const EventDef& e : s.procedure.events)
+        events.push_back({{"type", e.type}, {"at_s", e.at_s}, {"wall", e.wall}, {"angle_deg", e.angle_rad * 180 / M_PI},
+                          {"duration_s", e.duration_s}, {"method", e.method}, {"pivot_m", point(e.pivot)},
+                          {"pivot_given", e.pivot_given}});
+    return {
+        {"file", s.file},
+        {"title", s.title},
+        {"seed", s.seed},
+        {"gravity_m_s2", -s.world.gravity_m_s2.y()},
+        {"material", {{"density_kg_m3", s.world.material.density_kg_m3},
+                      {"youngs_modulus_pa", s.world.material.youngs_modulus_pa},
+                      {"poisson_ratio", s.world.material.poisson_ratio},
+                      {"wall_youngs_modulus_pa", std::isfinite(s.world.wall_material.youngs_modulus_pa)
+                                                     ? json(s.world.wall_material.youngs_modulus_pa) : json("rigid")}}},
+        {"contact", {{"normal", c.normal}, {"normal_stiffness_n_m", c.normal_stiffness_n_m}, {"damping", c.damping},
+                     {"damping_ratio", c.damping_ratio}, {"restitution", c.restitution},
+                     {"tangential_damping_ratio", c.tangential_damping_ratio}, {"tangential", c.tangential},
+                     {"stiffness_ratio", c.stiffness_ratio}, {"slip_reset", c.slip_reset},
+                     {"friction_particle_deg", c.friction_particle_deg}, {"friction_wall_deg", c.friction_wall_deg},
+                     {"rolling", c.rolling}, {"rolling_limit_mgr", c.rolling_limit_mgr},
+                     {"rolling_friction", c.rolling_friction}, {"rolling_damping_ratio", c.rolling_damping_ratio}}},
+        {"particles", {{"shape", "disc"}, {"radius_min_m", s.sizes.r_min_m}, {"radius_max_m", s.sizes.r_max_m},
+                       {"classes", s.sizes.classes}, {"radii_m", s.sizes.radii_m}, {"fractions", s.sizes.fractions},
+                       {"count", scenarioParticleCount(s)}, {"fill_height_m", s.fill.fill_height_m},
+                       {"fill", s.fill.method}, {"layers", s.fill.layers}, {"packing_fraction", s.fill.packing_fraction}}},
+        {"container", {{"type", s.container.type}, {"width_m", s.container.width_m}, {"height_m", s.container.height_m},
+                       {"top", s.container.top}, {"walls", walls},
+                       {"sink_below_m", std::isfinite(s.container.sink_below_m) ? json(s.container.sink_below_m) : json("none")}}},
+        {"procedure", {{"settle_energy_j_m", s.procedure.settle_energy_j_m}, {"settle_check_s", s.procedure.settle_check_s},
+                       {"settle_min_s", s.procedure.settle_min_s}, {"settle_max_s", s.procedure.settle_max_s},
+                       {"events", events}, {"run_after_s", s.procedure.run_after_s}, {"end", s.procedure.end}}},
+        {"sensors", {{"bins", s.sensors.walls.bins}, {"bin_length_m", s.sensors.walls.bin_length_m},
+                     {"thickness_m", s.sensors.walls.thickness_m}, {"window_s", s.sensors.window_s}}},
+        {"output", {{"series_every_s", s.output.series_every_s}, {"frame_every_s", s.output.frame_every_s},
+                    {"vtk", s.output.vtk}, {"pictures", s.output.pictures}, {"color_by", s.output.color_by},
+                    {"checkpoint_every_s", s.output.checkpoint_every_s}}},
+        {"time_step", {{"safety", s.world.time_step_safety}, {"value_s", s.world.time_step_s},
+                       {"max_overlap", s.world.max_overlap_fraction}}},
+    };
+}
+
+} // namespace oh

@@ -1,0 +1,195 @@
+#include "scenario/toml_reader.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "errors.h"
+
+namespace oh {
+namespace {
+
+/// The first unit of the list, for examples in messages.
+std::string unitsFirst(Dim d)
+{
+    const std::string list = unitList(d);
+    return list.substr(0, list.find(','));
+}
+
+} // namespace
+
+Section::Section(const toml::table* table, std::string path, std::shared_ptr<const std::string> file,
+                 toml::source_region where)
+    : table_(table), path_(std::move(path)), file_(std::move(file)), region_(where)
+{
+}
+
+std::string Section::fullKey(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+
+std::string Section::where(const toml::node* n) const
+{
+    const toml::source_region& r = n ? n->source() : region_;
+    if (r.begin.line == 0) return fmt::format("{} (--set)", *file_);
+    return fmt::format("{}:{}", *file_, r.begin.line);
+}
+
+void Section::fail(const char* key, const std::string& message) const
+{
+    const toml::node* n = table_ ? table_->get(key) : nullptr;
+    throw InputError(fmt::format("{}: {}: {}", where(n), fullKey(key), message));
+}
+
+const toml::node* Section::node(const char* key)
+{
+    asked_.insert(key);
+    return table_ ? table_->get(key) : nullptr;
+}
+
+bool Section::has(const char* key) const { return table_ && table_->get(key); }
+
+double Section::quantity(const char* key, Dim d, double def, double lo, double hi, const char* allowed)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    const auto s = n->value<std::string>();
+    if (!s) {
+        if (n->is_number())
+            fail(key, fmt::format("missing unit: write {} as a string with its unit, e.g. \"{} {}\" "
+                                  "(units: {})", n->value<double>().value_or(0), n->value<double>().value_or(0),
+                                  unitsFirst(d), unitList(d)));
+        fail(key, fmt::format("expected a quantity with a unit as a string (units: {})", unitList(d)));
+    }
+    double si = 0;
+    std::string err;
+    if (!parseQuantity(*s, d, si, err)) fail(key, err);
+    if (!(si >= lo && si <= hi)) fail(key, fmt::format("\"{}\" is out of range (allowed: {})", *s, allowed));
+    return si;
+}
+
+double Section::number(const char* key, double def, double lo, double hi, const char* allowed)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (n->is_string()) fail(key, fmt::format("expected a plain number, got the string \"{}\" (this value has no unit)",
+                                              *n->value<std::string>()));
+    if (!n->is_number()) fail(key, "expected a number");
+    const double v = *n->value<double>();
+    if (!(v >= lo && v <= hi)) fail(key, fmt::format("{} is out of range (allowed: {})", v, allowed));
+    return v;
+}
+
+int64_t Section::integer(const char* key, int64_t def, int64_t lo, int64_t hi)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (!n->is_integer()) fail(key, "expected an integer");
+    const int64_t v = *n->value<int64_t>();
+    if (v < lo || v > hi) fail(key, fmt::format("{} is out of range (allowed: {} to {})", v, lo, hi));
+    return v;
+}
+
+bool Section::flag(const char* key, bool def)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (!n->is_boolean()) fail(key, "expected true or false");
+    return *n->value<bool>();
+}
+
+std::string Section::text(const char* key, const std::string& def)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (!n->is_string()) fail(key, "expected a string");
+    return *n->value<std::string>();
+}
+
+std::string Section::choice(const char* key, const std::string& def, const std::vector<std::string>& allowed)
+{
+    const std::string v = text(key, def);
+    for (const std::string& a : allowed)
+        if (a == v) return v;
+    fail(key, fmt::format("unknown value \"{}\" (allowed: {})", v, fmt::join(allowed, ", ")));
+}
+
+Vec2 Section::point(const char* key, const Vec2& def)
+{
+    const toml::node* n = node(key);
+    if (!n) return def;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 2) fail(key, "expected a point [\"x mm\", \"y mm\"]");
+    Vec2 p;
+    for (int k = 0; k < 2; ++k) {
+        const auto s = (*a)[k].value<std::string>();
+        std::string err;
+        if (!s) fail(key, "expected a point [\"x mm\", \"y mm\"] with units");
+        if (!parseQuantity(*s, Dim::length, p[k], err)) fail(key, err);
+    }
+    return p;
+}
+
+std::vector<double> Section::quantities(const char* key, Dim d, double lo, double hi, const char* allowed)
+{
+    std::vector<double> out;
+    const toml::node* n = node(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, fmt::format("expected an array of quantities such as [\"3 mm\", \"4 mm\"] (units: {})", unitList(d)));
+    for (const toml::node& e : *a) {
+        const auto s = e.value<std::string>();
+        double si = 0;
+        std::string err;
+        if (!s) fail(key, fmt::format("every entry needs a unit (units: {})", unitList(d)));
+        if (!parseQuantity(*s, d, si, err)) fail(key, err);
+        if (!(si >= lo && si <= hi)) fail(key, fmt::format("\"{}\" is out of range (allowed: {})", *s, allowed));
+        out.push_back(si);
+    }
+    return out;
+}
+
+std::vector<double> Section::numbers(const char* key, double lo, double hi, const char* allowed)
+{
+    std::vector<double> out;
+    const toml::node* n = node(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected an array of numbers");
+    for (const toml::node& e : *a) {
+        if (!e.is_number()) fail(key, "expected an array of numbers");
+        const double v = *e.value<double>();
+        if (!(v >= lo && v <= hi)) fail(key, fmt::format("{} is out of range (allowed: {})", v, allowed));
+        out.push_back(v);
+    }
+    return out;
+}
+
+Section Section::section(const char* key)
+{
+    const toml::node* n = node(key);
+    if (n && !n->is_table()) fail(key, "expected a table");
+    return Section(n ? n->as_table() : nullptr, fullKey(key), file_, n ? n->source() : region_);
+}
+
+std::vector<Section> Section::sections(const char* key)
+{
+    std::vector<Section> out;
+    const toml::node* n = node(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) fail(key, fmt::format("expected an array of tables ([[{}]])", fullKey(key)));
+    for (size_t k = 0; k < a->size(); ++k)
+        out.emplace_back((*a)[k].as_table(), fmt::format("{}[{}]", fullKey(key), k), file_, (*a)[k].source());
+    return out;
+}
+
+void Section::finish() const
+{
+    if (!table_) return;
+    for (const auto& [k, v] : *table_) {
+        const std::string name(k.str());
+        if (asked_.count(name)) continue;
+        throw InputError(fmt::format("{}: {}: unknown key (known keys here: {})", where(&v), fullKey(name.c_str()),
+                                     fmt::join(asked_, ", ")));
+    }
+}
+
+} // namespace oh

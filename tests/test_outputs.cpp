@@ -1,0 +1,173 @@
+// The output layer on a small scene: VTK, CSV and snapshot files, and the atomic writer.
+// (VTK's own reader checks the .vtp files in tests/vtk_readback.py.)
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "atomic_file.h"
+#include "csv_writer.h"
+#include "errors.h"
+#include "output_scene.h"
+#include "snapshot.h"
+#include "vtk_writer.h"
+#include "wall_sensors.h"
+
+using namespace oh;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A fresh folder for one test case, removed at its end.
+struct TempDir {
+    fs::path path = fs::temp_directory_path() / fmt::format("orehold_test_outputs_{}", ::getpid());
+    TempDir()
+    {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string readFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+size_t lineCount(const std::string& text)
+{
+    size_t n = 0;
+    for (char c : text) n += c == '\n';
+    return n;
+}
+
+/// Files in dir whose name holds ".tmp." (what the atomic writer must never leave behind).
+int leftoverTemporaries(const fs::path& dir)
+{
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+        n += e.path().filename().string().find(".tmp.") != std::string::npos;
+    return n;
+}
+
+/// The scene is built once: the test cases only read it.
+const World& scene()
+{
+    static const World w = test::outputScene();
+    return w;
+}
+
+} // namespace
+
+TEST_CASE("outputs: particles.vtp holds one vertex per particle with every array")
+{
+    const World& w = scene();
+    const std::string vtp = particlesVtp(w);
+    const size_t n = w.particles().size();
+    CHECK(vtp.find(fmt::format("NumberOfPoints=\"{}\" NumberOfVerts=\"{}\"", n, n)) != std::string::npos);
+    for (const char* name : {"radius", "velocity", "omega", "contact_count", "force", "locked", "angle"})
+        CHECK_MESSAGE(vtp.find(fmt::format("Name=\"{}\"", name)) != std::string::npos, name);
+}
+
+TEST_CASE("outputs: contacts.vtp holds one line per touching contact; walls.vtp the walls")
+{
+    const World& w = scene();
+    const size_t touching = w.contacts().touchingCount();
+    REQUIRE(touching > 0);
+    const std::string vtp = contactsVtp(w);
+    CHECK(vtp.find(fmt::format("NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\"",
+                               2 * touching, touching)) != std::string::npos);
+    for (const char* name : {"normal_force", "tangential_force", "sliding"})
+        CHECK_MESSAGE(vtp.find(fmt::format("Name=\"{}\"", name)) != std::string::npos, name);
+    CHECK(wallsVtp(w).find("NumberOfLines=\"3\"") != std::string::npos);
+}
+
+TEST_CASE("outputs: pvd collection lists the frames with escaped names")
+{
+    const std::string pvd = pvdCollection({{0.0, "frames/p_0.vtp"}, {0.25, "a&b.vtp"}});
+    CHECK(pvd.find("timestep=\"0\" group=\"\" part=\"0\" file=\"frames/p_0.vtp\"") != std::string::npos);
+    CHECK(pvd.find("timestep=\"0.25\" group=\"\" part=\"0\" file=\"a&amp;b.vtp\"") != std::string::npos);
+}
+
+TEST_CASE("outputs: CSV tables have a row per particle and per wall bin, and values round-trip")
+{
+    const World& w = scene();
+    const std::string state = particleStateCsv(w);
+    CHECK(lineCount(state) == w.particles().size() + 1);
+    const std::string row1 = state.substr(state.find('\n') + 1);
+    CHECK(std::strtod(row1.c_str() + row1.find(',') + 1, nullptr) == w.particles().pos[0].x());
+
+    WallSensors sensors(w, WallSensorDef{}); // 20 bins per wall
+    sensors.reset(w.time());
+    sensors.observe(w);
+    const std::string profile = wallProfileCsv(w, sensors, w.time());
+    CHECK(profile.rfind("wall,bin,centre_m,normal_pa,shear_pa,contacts,window_s\n", 0) == 0);
+    CHECK(lineCount(profile) == 20 * w.walls().size() + 1);
+    CHECK(profile.find("\nbottom,19,") != std::string::npos);
+
+    CsvTable table({"t_s", "kinetic_j_m"});
+    table.addRow({0.5, 1e-3});
+    table.addRow({1.0, 0.1});
+    CHECK(table.rowCount() == 2);
+    CHECK(table.str() == "t_s,kinetic_j_m\n0.5,0.001\n1,0.10000000000000001\n");
+    CHECK_THROWS_AS(table.addRow({1.0}), std::invalid_argument);
+}
+
+TEST_CASE("outputs: the atomic writer leaves the whole file and no temporary")
+{
+    TempDir dir;
+    writeFileAtomically(dir / "a.txt", "first");
+    writeFileAtomically(dir / "a.txt", "second, longer");
+    CHECK(readFile(dir / "a.txt") == "second, longer");
+    CHECK(leftoverTemporaries(dir.path) == 0);
+
+    // A writer that fails half way leaves the old file as it was.
+    CHECK_THROWS_AS(writeFileAtomically(dir / "a.txt",
+                                        [](std::ostream& out) {
+                                            out << "partial";
+                                            throw std::runtime_error("stop");
+                                        }),
+                    std::runtime_error);
+    CHECK(readFile(dir / "a.txt") == "second, longer");
+    CHECK(leftoverTemporaries(dir.path) == 0);
+
+    const std::string missing = dir / "no/such/folder/x.vtp";
+    try {
+        writeFileAtomically(missing, "x");
+        FAIL("no exception for a missing folder");
+    } catch (const OutputError& e) {
+        const std::string msg = e.what();
+        INFO(msg);
+        CHECK(msg.find(missing) != std::string::npos);
+        CHECK(msg.find("No such file or directory") != std::string::npos);
+    }
+}
+
+TEST_CASE("outputs: snapshot writes a PNG and an SVG for every colour field")
+{
+    TempDir dir;
+    SnapshotDef def;
+    for (const char* field : {"speed", "contact_count", "locked", "radius", "force"}) {
+        def.color_by = field;
+        renderSnapshot(scene(), def, dir / (def.color_by + ".png"), dir / (def.color_by + ".svg"));
+        CHECK(readFile(dir / (def.color_by + ".png")).rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+        CHECK(readFile(dir / (def.color_by + ".svg")).find("<svg") != std::string::npos);
+    }
+    CHECK(leftoverTemporaries(dir.path) == 0);
+
+    def.color_by = "x";
+    CHECK_THROWS_WITH_AS(renderSnapshot(scene(), def, dir / "x.png", ""),
+                         "snapshot.color_by: unknown field 'x' (allowed: speed, contact_count, "
+                         "locked, radius, force)",
+                         InputError);
+    CHECK_FALSE(fs::exists(dir / "x.png"));
+}
