@@ -80,11 +80,12 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_disc_on_wall.cpp
     tests/test_outputs.cpp
     tests/test_rolling.cpp
+    tests/test_run.cpp
+    tests/test_scenario_errors.cpp
     tests/test_two_discs.cpp
   )
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
-  target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             OREHOLD_BINARY="$<TARGET_FILE:orehold>")
+  target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(${doctest_DIR}/doctest.cmake)
   doctest_discover_tests(orehold_tests)
 
@@ -99,6 +100,8 @@ if(OREHOLD_BUILD_TESTS)
       break()
     endif()
   endforeach()
+  add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
   target_link_libraries(write_sample_outputs PRIVATE orehold_output)
   add_test(NAME vtk_readback

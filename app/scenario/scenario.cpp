@@ -6,6 +6,7 @@
 #include "contact_law/contact_law.h"
 #include "errors.h"
 #include "scenario/toml_reader.h"
+#include "time_step.h"
 
 namespace oh {
 namespace {
@@ -218,8 +219,13 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     top.finish();
     // Cross-checks that need several sections: the law (its own messages) and the fill.
     try {
-        resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
-        scenarioParticles(sc);
+        const ContactLaw law = resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
+        const Particles p = scenarioParticles(sc);
+        // The same check the World makes, here so that the message can name the file.
+        size_t light = 0;
+        for (size_t i = 0; i < p.size(); ++i) light = p.mass[i] < p.mass[light] ? i : light;
+        chooseTimeStep(sc.world.time_step_s, sc.world.time_step_safety,
+                       criticalTimeStep(law, p.mass[light], p.radius[light], p.inertia[light] / (p.mass[light] * p.radius[light] * p.radius[light])));
     } catch (const InputError& e) {
         throw InputError(fmt::format("{}: {}", path, e.what()));
     }

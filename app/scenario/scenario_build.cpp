@@ -105,6 +105,17 @@ std::vector<WallDef> containerWalls(const ScenarioDef& s)
 Particles scenarioParticles(const ScenarioDef& s)
 {
     const int n = scenarioParticleCount(s);
+    if (s.container.type == "box") {
+        // The settled height the count implies, at the packing fraction assumed for fill_height.
+        const double area = M_PI * meanSquaredRadius(s.sizes);
+        const double settled = n * area / (s.fill.packing_fraction * s.container.width_m);
+        const int most = int(s.fill.packing_fraction * s.container.width_m * s.container.height_m / area);
+        if (settled > s.container.height_m)
+            throw InputError(fmt::format(
+                "particles.count = {}: more particles than fit in the box: they would settle about {:.0f} mm "
+                "high (packing fraction {}), above its height of {:.0f} mm (allowed: 1 to {})",
+                n, settled * 1e3, s.fill.packing_fraction, s.container.height_m * 1e3, most));
+    }
     const double top = s.container.type == "box" ? (s.container.top ? s.container.height_m : boxFillTop(s))
                                                  : s.fill.fill_top_m;
     const Region r = fillRegion(s, top);

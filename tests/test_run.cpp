@@ -1,0 +1,81 @@
+// A scenario run end to end: the files it leaves, and a checkpointed run resumed to the same
+// final state as an uninterrupted one.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run/runner.h"
+#include "scenario/scenario.h"
+
+using namespace oh;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSmallBox = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/tutorial/small_box.toml";
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path freshDir(const char* name)
+{
+    const fs::path d = fs::temp_directory_path() / name;
+    fs::remove_all(d);
+    return d;
+}
+
+int runTo(const fs::path& dir, double stop_at, const std::vector<std::string>& sets = {})
+{
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    opt.stop_at_s = stop_at;
+    opt.quiet = true;
+    return Runner(loadScenario(kSmallBox, sets), opt).run();
+}
+
+} // namespace
+
+TEST_CASE("a run leaves its files, and its summary closes the force balance")
+{
+    const fs::path dir = freshDir("orehold_run_files");
+    REQUIRE(runTo(dir, INFINITY) == 0);
+    for (const char* f : {"summary.json", "walls.csv", "series.csv", "particles.csv", "final_particles.vtp",
+                          "final_contacts.vtp", "particles.pvd", "frames/frame_00000_particles.vtp"})
+        CHECK_MESSAGE(fs::exists(dir / f), f);
+    const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
+    CHECK(s["results"]["particles"] == 200);
+    CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3));
+    CHECK(s["timings"]["settle_phases_not_settled"] == 0);
+    CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));
+    for (const auto& entry : fs::recursive_directory_iterator(dir))
+        CHECK_MESSAGE(entry.path().string().find(".tmp") == std::string::npos, entry.path().string());
+}
+
+TEST_CASE("checkpoint and resume reach the same final state as an uninterrupted run")
+{
+    const fs::path whole = freshDir("orehold_run_whole"), parts = freshDir("orehold_run_parts");
+    REQUIRE(runTo(whole, INFINITY) == 0);
+    // Stop twice: once while settling, once in the measuring window.
+    REQUIRE(runTo(parts, 0.15) == 130);
+    REQUIRE(fs::exists(parts / "checkpoint.bin"));
+    RunOptions opt;
+    opt.out_dir = parts.string();
+    opt.quiet = true;
+    const ScenarioDef sc = loadScenario(kSmallBox, {});
+    const double t_measure = nlohmann::json::parse(slurp(whole / "summary.json"))["timings"]["simulated_s"].get<double>() - 0.02;
+    opt.stop_at_s = t_measure;
+    REQUIRE(Runner::resume(sc, opt).run() == 130);
+    opt.stop_at_s = INFINITY;
+    REQUIRE(Runner::resume(sc, opt).run() == 0);
+    CHECK(slurp(whole / "particles.csv") == slurp(parts / "particles.csv"));
+    CHECK(slurp(whole / "walls.csv") == slurp(parts / "walls.csv"));
+    CHECK(slurp(whole / "series.csv") == slurp(parts / "series.csv"));
+}

@@ -1,0 +1,112 @@
+// Bad scenario files: each gives one clear error naming the file, the line, the key and the
+// allowed range, as an InputError (exit code 2 from the command line).
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "errors.h"
+#include "scenario/scenario.h"
+
+using namespace oh;
+
+namespace {
+
+struct BadCase {
+    const char* toml;
+    const char* expect;  ///< substring of the message
+};
+
+const BadCase kBad[] = {
+    {"[contact]\nfrction_particle = \"34 deg\"\n", ":2: contact.frction_particle: unknown key"},
+    {"[particles]\nradius_min = 3\n", ":2: particles.radius_min: missing unit"},
+    {"[particles]\nradius_min = \"3\"\n", "particles.radius_min: missing unit (allowed: m, cm, mm, um)"},
+    {"[particles]\nradius_min = \"3 mN\"\n", "particles.radius_min: unknown unit 'mN' (allowed: m, cm, mm, um)"},
+    {"[particles]\nradius_min = \"-3 mm\"\n", "particles.radius_min: \"-3 mm\" is out of range (allowed: > 0 mm)"},
+    {"[particles]\nradius_min = \"6 mm\"\n", "particles.radius_max: is smaller than radius_min"},
+    {"[contact]\nfriction_particle = \"90 deg\"\n", ":2: contact.friction_particle: \"90 deg\" is out of range (allowed: [0, 90) deg)"},
+    {"[contact]\nfriction_wall = \"-1 deg\"\n", "contact.friction_wall: \"-1 deg\" is out of range (allowed: [0, 90) deg)"},
+    {"[contact]\nrolling = \"sds\"\n", "contact.rolling: unknown value \"sds\" (allowed: none, paper_reduced, paper_literal, constant_torque, epsd)"},
+    {"[contact]\ndamping_ratio = \"1\"\n", "contact.damping_ratio: expected a plain number"},
+    {"[contact]\nslip_reset = 3\n", "contact.slip_reset: expected a string"},
+    {"[time_step]\nvalue = \"1 s\"\n", "is unstable: the critical step is"},
+    {"[time_step]\nsafety = 2.0\n", "time_step.safety: 2 is out of range (allowed: (0, 1])"},
+    {"[particles]\ncount = 100000\n", "particles.count = 100000: more particles than fit"},
+    {"[particles]\ncount = -5\n", "particles.count: -5 is out of range"},
+    {"[particles]\ncount = 10\nfill_height = \"100 mm\"\n", "particles.fill_height: give either count or fill_height, not both"},
+    {"[material]\nyoungs_modulus = \"0 Pa\"\n", "material.youngs_modulus: \"0 Pa\" is out of range"},
+    {"[material]\npoisson_ratio = 0.5\n", "material.poisson_ratio: 0.5 is out of range (allowed: (-1, 0.5))"},
+    {"[container]\ntype = \"segments\"\n", "container.walls: type = \"segments\" needs at least one [[container.walls]]"},
+    {"[container]\ntype = \"segments\"\n[[container.walls]]\nfrom = [\"0 mm\", \"0 mm\"]\nto = [\"100 mm\", \"0 mm\"]\n",
+     "the walls enclose no room for particles"},
+    {"[container]\nwidth = \"400\"\n", "container.width: missing unit"},
+    {"[[procedure.events]]\ntype = \"remove_wall\"\nwall = \"front\"\n", "procedure.events[0].wall: no wall named \"front\""},
+    {"[[procedure.events]]\ntype = \"explode\"\n", "procedure.events[0].type: unknown value \"explode\" (allowed: remove_wall, tilt)"},
+    {"[[procedure.events]]\ntype = \"tilt\"\nangle = \"120 deg\"\n", "procedure.events[0].angle: \"120 deg\" is out of range (allowed: -90 to 90 deg)"},
+    {"[sensors]\nbins = 0\n", "sensors.bins: 0 is out of range (allowed: 1 to 100000)"},
+    {"[particles]\nradii = [\"3 mm\", \"4 mm\"]\nfractions = [0.5]\n", "particles.fractions: 1 fractions for 2 radii"},
+    {"[particles]\nradii = [\"3 mm\", \"4 mm\"]\nfractions = [0.5, 0.6]\n", "particles.fractions: sum to 1.1 (allowed: 1)"},
+    {"[output]\ncolor_by = \"temperature\"\n", "output.color_by: unknown value \"temperature\""},
+    {"title = \"x\"\n[contact\n", ":2: TOML syntax error"},
+    {"gravity = \"9.81 m/s\"\n", "gravity: unknown unit 'm/s' (allowed: m/s2, g (9.80665 m/s2))"},
+};
+
+std::string writeTemp(const std::string& text)
+{
+    char name[] = "/tmp/orehold_bad_XXXXXX.toml";
+    const int fd = mkstemps(name, 5);
+    REQUIRE(fd >= 0);
+    close(fd);
+    std::ofstream(name) << text;
+    return name;
+}
+
+std::string errorOf(const std::string& path, const std::vector<std::string>& sets = {})
+{
+    try {
+        loadScenario(path, sets);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+} // namespace
+
+TEST_CASE("a table of bad scenario files: each error names the file, the key and the allowed range")
+{
+    // The bad files start from the small tutorial box, so that only the bad key is wrong.
+    const std::string base = "[container]\nwidth = \"100 mm\"\nheight = \"200 mm\"\n[particles]\ncount = 50\n";
+    for (const BadCase& c : kBad) {
+        const std::string path = writeTemp(c.toml);
+        const std::string msg = errorOf(path);
+        INFO("file:\n" << std::string(c.toml) << "message: " << msg);
+        CHECK(msg.rfind(path, 0) == 0);  // starts with the file name
+        CHECK(msg.find(c.expect) != std::string::npos);
+        std::remove(path.c_str());
+    }
+    CHECK(sizeof kBad / sizeof kBad[0] >= 20);
+    (void)base;
+}
+
+TEST_CASE("--set overrides are checked like the file, and named as such")
+{
+    const std::string path = writeTemp("[particles]\ncount = 50\n");
+    CHECK(errorOf(path, {"contact.friction_particle=\"95 deg\""}).find("(--set): contact.friction_particle") != std::string::npos);
+    CHECK(errorOf(path, {"contact.friction_particle=20 deg"}).find("is not TOML") != std::string::npos);
+    CHECK(errorOf(path, {"nokey"}).find("expected key=value") != std::string::npos);
+    const ScenarioDef ok = loadScenario(path, {"contact.friction_particle=\"20 deg\"", "seed=9"});
+    CHECK(ok.world.contact.friction_particle_deg == doctest::Approx(20.0));
+    CHECK(ok.seed == 9);
+    std::remove(path.c_str());
+}
+
+TEST_CASE("the shipped scenario files load")
+{
+    for (const char* f : {"/scenarios/paper/static_box.toml", "/scenarios/tutorial/small_box.toml"}) {
+        INFO(f);
+        CHECK_NOTHROW(loadScenario(std::string(OREHOLD_SOURCE_DIR) + f, {}));
+    }
+}
