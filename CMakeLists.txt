@@ -79,6 +79,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_contact_law.cpp
     tests/test_disc_on_wall.cpp
     tests/test_outputs.cpp
+    tests/test_paper_short.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
     tests/test_scenario_errors.cpp

@@ -26,32 +26,27 @@ void installSignalHandlers()
     std::signal(SIGTERM, onSignal);
 }
 
-std::string readText(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot read", path));
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 } // namespace
 
 int runCommand(const RunArgs& a)
 {
     std::vector<std::string> sets = a.sets;
     if (a.seed >= 0) sets.push_back(fmt::format("seed={}", a.seed));
-    ScenarioDef sc = loadScenario(a.file, sets);
+    std::string resolved;
+    loadScenario(a.file, sets, &resolved);  // validates, with messages naming the user's file
     RunOptions opt;
     opt.out_dir = a.out_dir.empty() ? (std::filesystem::path("runs") / std::filesystem::path(a.file).stem()).string() : a.out_dir;
     opt.stop = &g_stop;
     if (a.stop_at_s >= 0) opt.stop_at_s = a.stop_at_s;
     opt.quiet = a.quiet;
-    Runner runner(std::move(sc), opt);
-    // What `resume` needs to rebuild the same scenario: the file as it was, and the overrides.
-    writeFileAtomically((std::filesystem::path(opt.out_dir) / "scenario.toml").string(), readText(a.file));
-    writeFileAtomically((std::filesystem::path(opt.out_dir) / "overrides.json").string(),
-                        nlohmann::json(sets).dump() + "\n");
+    // The run reads the scenario as `resume` will: base files merged, overrides applied, from the
+    // run folder, so that both see exactly the same numbers.
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    if (ec) throw InputError(fmt::format("--out {}: cannot create the run folder ({})", opt.out_dir, ec.message()));
+    const std::string copy = (std::filesystem::path(opt.out_dir) / "scenario.toml").string();
+    writeFileAtomically(copy, "# " + a.file + " as run (base files merged, --set applied)\n" + resolved);
+    Runner runner(loadScenario(copy, {}), opt);
     installSignalHandlers();
     return runner.run();
 }
@@ -59,18 +54,11 @@ int runCommand(const RunArgs& a)
 int resumeCommand(const std::string& dir, bool quiet)
 {
     const std::string file = (std::filesystem::path(dir) / "scenario.toml").string();
-    const std::string overrides = (std::filesystem::path(dir) / "overrides.json").string();
-    std::vector<std::string> sets;
-    try {
-        sets = nlohmann::json::parse(readText(overrides)).get<std::vector<std::string>>();
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(fmt::format("{}: unreadable ({})", overrides, e.what()));
-    }
     RunOptions opt;
     opt.out_dir = dir;
     opt.stop = &g_stop;
     opt.quiet = quiet;
-    Runner runner = Runner::resume(loadScenario(file, sets), opt);
+    Runner runner = Runner::resume(loadScenario(file, {}), opt);
     installSignalHandlers();
     return runner.run();
 }

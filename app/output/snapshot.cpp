@@ -68,8 +68,13 @@ Field fieldOf(const World& w, const std::string& name)
         f.label = "radius (m)";
         value = [&](size_t i) { return p.radius[i]; };
     } else if (name == "force") {
-        f.label = "|force| (N/m)";
-        value = [&](size_t i) { return p.force[i].norm(); };
+        // The load a particle carries: the sum of its contacts' normal forces (its net force is
+        // about zero at rest and says nothing).
+        std::vector<double> load(p.size(), 0.0);
+        for (const Contact& c : w.contacts().particle) load[c.i] += c.f_n, load[c.j] += c.f_n;
+        for (const Contact& c : w.contacts().wall) load[c.i] += c.f_n;
+        f.label = "contact load (N/m)";
+        value = [load](size_t i) { return load[i]; };
     } else {
         throw InputError(fmt::format("snapshot.color_by: unknown field '{}' (allowed: speed, "
                                      "contact_count, locked, radius, force)", name));

@@ -24,6 +24,42 @@ double surfaceHeight(const World& w, double x0, double x1, double column_m)
     return used ? sum / used : NAN;
 }
 
+SurfaceFit fitSurface(const World& w, double column_m, double trim)
+{
+    const Particles& p = w.particles();
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Vec2& x : p.pos) lo = std::min(lo, x.x()), hi = std::max(hi, x.x());
+    const int n = std::max(1, int(std::ceil((hi - lo) / column_m)));
+    std::vector<double> top(n, -INFINITY);
+    for (size_t i = 0; i < p.size(); ++i) {
+        const int k = std::min(n - 1, int((p.pos[i].x() - lo) / column_m));
+        top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
+    }
+    SurfaceFit fit;
+    const double a = lo + trim * (hi - lo), b = hi - trim * (hi - lo);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    std::vector<std::pair<double, double>> pts;
+    for (int k = 0; k < n; ++k) {
+        const double x = lo + (k + 0.5) * column_m;
+        if (!std::isfinite(top[k]) || x < a || x > b) continue;
+        pts.emplace_back(x, top[k]);
+        sx += x, sy += top[k], sxx += x * x, sxy += x * top[k];
+    }
+    const double m = double(pts.size());
+    fit.columns = int(pts.size());
+    fit.x0_m = a, fit.x1_m = b;
+    if (pts.size() < 3) return fit;
+    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+    const double icpt = (sy - slope * sx) / m;
+    double ss = 0;
+    for (const auto& [x, y] : pts) ss += (y - icpt - slope * x) * (y - icpt - slope * x);
+    const double se_slope = std::sqrt(ss / (m - 2) / (sxx - sx * sx / m));
+    fit.angle_deg = -std::atan(slope) * 180.0 / M_PI;
+    fit.angle_se_deg = se_slope / (1.0 + slope * slope) * 180.0 / M_PI;
+    fit.residual_m = std::sqrt(ss / m);
+    return fit;
+}
+
 nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
 {
     const Particles& p = w.particles();

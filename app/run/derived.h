@@ -17,4 +17,18 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w);
 /// particle top in each column, between x0 and x1. NaN when no particle lies there.
 double surfaceHeight(const World& w, double x0, double x1, double column_m);
 
+/// A line fitted to the free surface of a heap: the top of each column (one largest diameter
+/// wide) between the first and last column holding particles, leaving out `trim` of that extent
+/// at each end (the crest at the wall and the toe). Least squares; the angle's standard error
+/// follows from the slope's.
+struct SurfaceFit {
+    double angle_deg = NAN;     ///< > 0: the surface falls towards +x
+    double angle_se_deg = NAN;  ///< standard error of the fitted angle
+    double residual_m = NAN;    ///< rms distance of the column tops from the line
+    int columns = 0;            ///< columns used in the fit
+    double x0_m = NAN, x1_m = NAN;
+};
+
+SurfaceFit fitSurface(const World& w, double column_m, double trim);
+
 } // namespace oh

@@ -76,6 +76,7 @@ void Runner::writeResults() const
         if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
     const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
     const double steps = double(clock_.steps_run);
+    const SurfaceFit fit = fitSurface(w, 2.0 * largestRadius(sc_.sizes), 0.15);
     nlohmann::json results = {
         {"particles", w.particles().size()},
         {"removed_particles", clock_.removed_particles},
@@ -86,6 +87,11 @@ void Runner::writeResults() const
         {"walls", walls},
         {"force_balance", weight > 0 ? -(wall_force.dot(w.gravity().normalized()) * -1.0) / weight : 0.0},
         {"kinetic_energy_j_m", w.kineticEnergy()},
+        {"surface_fit", {{"angle_deg", fit.angle_deg}, {"angle_se_deg", fit.angle_se_deg},
+                         {"residual_m", fit.residual_m}, {"columns", fit.columns},
+                         {"x_range_m", {fit.x0_m, fit.x1_m}},
+                         {"method", "line through column tops (one largest diameter wide), 15 % of the "
+                                    "heap's extent left out at each end"}}},
         {"window_s", sc_.sensors.window_s},
     };
     nlohmann::json timings = {

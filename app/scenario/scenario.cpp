@@ -1,6 +1,8 @@
 #include "scenario/scenario.h"
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 #include <fmt/format.h>
 
 #include "contact_law/contact_law.h"
@@ -38,6 +40,46 @@ void applyOverride(toml::table& root, const std::string& file, const std::string
         if (!t) throw InputError(fmt::format("{} (--set): {}: '{}' is not a table", file, key, part));
     }
     t->insert_or_assign(key.substr(start), *parsed.get("v"));
+}
+
+/// Lays `over` onto `base`: tables merge key by key, anything else replaces.
+void mergeInto(toml::table& base, const toml::table& over)
+{
+    for (const auto& [k, v] : over) {
+        toml::table* b = base[k].as_table();
+        if (b && v.is_table()) mergeInto(*b, *v.as_table());
+        else base.insert_or_assign(k, v);
+    }
+}
+
+toml::table parseFile(const std::string& path)
+{
+    try {
+        return toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        if (e.source().begin.line == 0)
+            throw InputError(fmt::format("{}: cannot read the scenario ({})", path, e.description()));
+        throw InputError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
+    }
+}
+
+/// A scenario may start from another: `base = "static_box.toml"` (relative to its own folder)
+/// takes every key of that file, then its own keys on top.
+toml::table parseWithBase(const std::string& path, int depth)
+{
+    toml::table t = parseFile(path);
+    const toml::node* b = t.get("base");
+    if (!b) return t;
+    const auto rel = b->value<std::string>();
+    if (!rel) throw InputError(fmt::format("{}:{}: base: expected a file name", path, b->source().begin.line));
+    if (depth > 8) throw InputError(fmt::format("{}: base: more than 8 levels of base files (a cycle?)", path));
+    const std::string base_path = (std::filesystem::path(path).parent_path() / *rel).string();
+    if (!std::filesystem::exists(base_path))
+        throw InputError(fmt::format("{}:{}: base: no such file '{}'", path, b->source().begin.line, base_path));
+    toml::table merged = parseWithBase(base_path, depth + 1);
+    t.erase("base");
+    mergeInto(merged, t);
+    return merged;
 }
 
 void readMaterial(Section s, MaterialDef& m, WallMaterialDef& w)
@@ -190,17 +232,16 @@ void readTimeStep(Section s, WorldDef& w)
 
 } // namespace
 
-ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides)
+ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                         std::string* resolved_toml)
 {
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        if (e.source().begin.line == 0)
-            throw InputError(fmt::format("{}: cannot read the scenario ({})", path, e.description()));
-        throw InputError(fmt::format("{}:{}: TOML syntax error: {}", path, e.source().begin.line, e.description()));
-    }
+    toml::table root = parseWithBase(path, 0);
     for (const std::string& kv : overrides) applyOverride(root, path, kv);
+    if (resolved_toml) {
+        std::ostringstream out;
+        out << root << "\n";
+        *resolved_toml = out.str();
+    }
 
     ScenarioDef sc;
     sc.file = path;

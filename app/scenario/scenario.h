@@ -83,8 +83,10 @@ struct ScenarioDef {
 };
 
 /// Reads a scenario; `overrides` are "key=value" strings (--set), value in TOML syntax.
-/// Throws InputError naming file, line, key and allowed range.
-ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides);
+/// Throws InputError naming file, line, key and allowed range. `resolved_toml`, when given,
+/// receives the scenario as read (base files merged, overrides applied), to rerun it alone.
+ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                         std::string* resolved_toml = nullptr);
 
 /// The container's walls as the World gets them (box side walls reach fill_top).
 std::vector<WallDef> containerWalls(const ScenarioDef& s);

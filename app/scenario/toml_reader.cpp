@@ -29,7 +29,8 @@ std::string Section::where(const toml::node* n) const
 {
     const toml::source_region& r = n ? n->source() : region_;
     if (r.begin.line == 0) return fmt::format("{} (--set)", *file_);
-    return fmt::format("{}:{}", *file_, r.begin.line);
+    // A key may come from a base file (`base = "..."`): name the file it is written in.
+    return fmt::format("{}:{}", r.path ? *r.path : *file_, r.begin.line);
 }
 
 void Section::fail(const char* key, const std::string& message) const
