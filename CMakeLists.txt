@@ -30,6 +30,8 @@ add_library(orehold_core STATIC
   adapters/contact_list.cpp
   adapters/packing.cpp
   adapters/particles.cpp
+  adapters/polygon_contact.cpp
+  adapters/polygon_shape.cpp
   adapters/time_step.cpp
   adapters/wall_sensors.cpp
   adapters/walls.cpp
@@ -80,6 +82,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_disc_on_wall.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
+    tests/test_polygons.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
     tests/test_scenario_errors.cpp

@@ -39,7 +39,9 @@ void ContactList::restoreHistory(const std::vector<Contact>& saved_particle,
                 throw SimulationError(fmt::format("restoring contacts: pair ({}, {}) is touching in the "
                                                   "saved state but absent from the broadphase", s.i, s.j));
             Contact& c = list[k];
-            c.xi = s.xi;
+            c.xi[0] = s.xi[0], c.xi[1] = s.xi[1];
+            c.feature[0] = s.feature[0], c.feature[1] = s.feature[1];
+            c.points = s.points;
             c.theta_r = s.theta_r;
             c.f_n = s.f_n;
             c.f_t = s.f_t;

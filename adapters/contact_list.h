@@ -16,13 +16,15 @@ struct Contact {
     int32_t j;          ///< particle (i < j) in the particle list, wall index in the wall list
     double c_n = 0;     ///< normal dashpot of this pair, N s/m per metre
     double c_t = 0;     ///< tangential dashpot of this pair, N s/m per metre
-    double xi = 0;      ///< tangential spring displacement, m
+    double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
+    uint32_t feature[2] = {0, 0}; ///< Box2D contact feature of each point (polygons), to carry xi
+    uint8_t points = 0;           ///< manifold points in the last step (0: apart)
     double theta_r = 0; ///< rolling spring rotation (epsd), rad
     // What the last step computed, for sensors and output:
-    double f_n = 0;     ///< normal force, N/m (>= 0)
+    double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
     double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
     Vec2 normal = Vec2::Zero(); ///< from i (the wall) towards j (the particle)
-    Vec2 point = Vec2::Zero();  ///< m
+    Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
     bool touching = false;
     bool sliding = false;
 };

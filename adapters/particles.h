@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "polygon_shape.h"
 #include "vec2.h"
 
 namespace oh {
@@ -21,11 +22,23 @@ struct Particles {
     std::vector<double> m_lim;   ///< N m/m: the paper's rotation cap alpha m g r (0 when unused)
     std::vector<uint8_t> locked; ///< 1 when the cap held the particle still in the last step
     std::vector<uint16_t> contact_count; ///< touching contacts in the last step
+    /// Index into `shapes` for a polygon, -1 for a disc. For a polygon, `radius` is its
+    /// bounding radius (broadphase box, time step) and `angle` turns its vertices.
+    std::vector<int32_t> shape;
+    std::vector<PolygonShape> shapes;
+
+    bool isDisc(size_t i) const { return shape[i] < 0; }
 
     size_t size() const { return pos.size(); }
 
     /// Appends a disc at rest. density in kg/m^3.
     void addDisc(const Vec2& centre, double radius_m, double density_kg_m3);
+    /// Appends a polygon at rest with its centroid at `centre`, turned by angle_rad.
+    void addPolygon(const Vec2& centre, const PolygonShape& s, double density_kg_m3, double angle_rad = 0);
+    /// Appends particle i of q, state and shape.
+    void appendFrom(const Particles& q, size_t i);
+    /// Vertex k of polygon i in the world frame, m.
+    Vec2 vertex(size_t i, int k) const;
 };
 
 } // namespace oh

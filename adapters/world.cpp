@@ -6,6 +6,7 @@
 
 #include "contact_geometry.h"
 #include "contact_law/damping.h"
+#include "polygon_contact.h"
 #include "errors.h"
 
 namespace oh {
@@ -77,7 +78,7 @@ void World::setRotationLimits(size_t first)
 {
     const double g = gravity_.norm();
     for (size_t i = first; i < p_.size(); ++i)
-        p_.m_lim[i] = isParticleCap(law_.rolling) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
+        p_.m_lim[i] = isParticleCap(law_.rolling) && p_.isDisc(i) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
 }
 
 void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history)
@@ -113,7 +114,7 @@ void forEachArray(Particles& p, const Particles& q, F&& f)
     f(p.pos, q.pos), f(p.vel, q.vel), f(p.force, q.force), f(p.angle, q.angle);
     f(p.omega, q.omega), f(p.torque, q.torque), f(p.radius, q.radius), f(p.mass, q.mass);
     f(p.inertia, q.inertia), f(p.m_lim, q.m_lim), f(p.locked, q.locked);
-    f(p.contact_count, q.contact_count);
+    f(p.contact_count, q.contact_count), f(p.shape, q.shape);
 }
 
 } // namespace
@@ -121,7 +122,11 @@ void forEachArray(Particles& p, const Particles& q, F&& f)
 void World::addParticles(const Particles& more)
 {
     const size_t first = p_.size();
+    const int32_t shape_offset = int32_t(p_.shapes.size());
     forEachArray(p_, more, [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); });
+    p_.shapes.insert(p_.shapes.end(), more.shapes.begin(), more.shapes.end());
+    for (size_t i = first; i < p_.size(); ++i)
+        if (p_.shape[i] >= 0) p_.shape[i] += shape_offset;
     for (size_t i = first; i < p_.size(); ++i) p_.force[i] = p_.mass[i] * gravity_;
     checkTimeStep();
     setRotationLimits(first);
@@ -257,69 +262,119 @@ void World::contactForces()
         p_.contact_count[i] = 0;
     }
     const bool contact_rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
+    const double scale = broadphase_.unitsPerMetre();
 
-    // One contact, body i (a particle, or nothing for a wall) against particle j: relative
-    // velocity of j's contact point, then the four slots in order.
-    auto evaluate = [&](Contact& c, const ContactPoint& g, int j, const Vec2& v_other, double omega_other,
-                        double k_n, double mu, double r_roll) {
-        const Vec2 t = perp(g.normal);
-        const Vec2 rj = g.point - p_.pos[j];
-        const Vec2 v_rel = p_.vel[j] + crossZ(p_.omega[j], rj) - v_other;
-        const double f_n = voigtNormalForce(normalSpringForce(k_n, g.overlap), c.c_n, -v_rel.dot(g.normal));
+    // One contact point between body i (a particle, or a wall) and particle j: the relative
+    // velocity of j's material point, then normal -> damping -> tangential. `share` splits the
+    // pair's stiffness and dashpots over the points of a manifold, so that a face contact is as
+    // stiff as a disc's. Returns the force on j.
+    struct PointResult {
+        Vec2 force;
+        double f_n, f_t;
+        bool sliding;
+    };
+    auto pointForce = [&](const Contact& c, double& xi, const Vec2& n, double overlap, const Vec2& point, int j,
+                          const Vec2& v_other, double k_n, double mu, double share) {
+        const Vec2 t = perp(n);
+        const Vec2 v_rel = p_.vel[j] + crossZ(p_.omega[j], point - p_.pos[j]) - v_other;
+        const double f_n = voigtNormalForce(normalSpringForce(share * k_n, overlap), share * c.c_n, -v_rel.dot(n));
         TangentialResult ft{0.0, false};
         if (law_.friction)
-            ft = tangentialForce({law_.kappa * k_n, c.c_t, mu, law_.reset}, f_n, v_rel.dot(t), dt_, c.xi);
-        double m_roll = 0.0;
-        if (contact_rolling) {
-            RollingContactParams rp;
-            rp.m_max = law_.mu_r * r_roll * f_n;
-            if (law_.rolling == RollingModel::epsd) {
-                rp.k_r = 2.25 * k_n * law_.mu_r * law_.mu_r * r_roll * r_roll;
-                const double i_r = p_.inertia[j] + p_.mass[j] * p_.radius[j] * p_.radius[j];
-                rp.c_r = law_.eta_r * 2.0 * std::sqrt(i_r * rp.k_r);
-            }
-            m_roll = -rollingContactTorque(law_.rolling, rp, omega_other - p_.omega[j], dt_, c.theta_r);
+            ft = tangentialForce({share * law_.kappa * k_n, share * c.c_t, mu, law_.reset}, f_n, v_rel.dot(t), dt_, xi);
+        return PointResult{f_n * n + ft.force * t, f_n, ft.force, ft.sliding};
+    };
+    // Rolling resistance between discs (Ai et al.); returns the torque on j.
+    auto rollingTorque = [&](Contact& c, int j, double omega_other, double k_n, double f_n, double r_roll) {
+        if (!contact_rolling) return 0.0;
+        RollingContactParams rp;
+        rp.m_max = law_.mu_r * r_roll * f_n;
+        if (law_.rolling == RollingModel::epsd) {
+            rp.k_r = 2.25 * k_n * law_.mu_r * law_.mu_r * r_roll * r_roll;
+            const double i_r = p_.inertia[j] + p_.mass[j] * p_.radius[j] * p_.radius[j];
+            rp.c_r = law_.eta_r * 2.0 * std::sqrt(i_r * rp.k_r);
         }
-        c.f_n = f_n;
-        c.f_t = ft.force;
-        c.sliding = ft.sliding;
-        c.normal = g.normal;
-        c.point = g.point;
-        c.touching = true;
-        ++p_.contact_count[j];
-        return std::pair<Vec2, double>(f_n * g.normal + ft.force * t, m_roll);
+        return -rollingContactTorque(law_.rolling, rp, omega_other - p_.omega[j], dt_, c.theta_r);
     };
     auto apart = [](Contact& c) {
         c.touching = c.sliding = false;
-        c.xi = c.theta_r = c.f_n = c.f_t = 0.0;
+        c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
+        c.points = 0;
+    };
+    // A manifold of one or two points: springs carried over by feature, forces applied at each
+    // point, the resultant stored for sensors and output. i < 0: a wall moving with wall_state.
+    auto applyManifold = [&](Contact& c, const ManifoldContact& m, int i, const WallState* wall, int j,
+                             double k_n, double mu) {
+        double xi[2] = {0.0, 0.0};
+        for (int k = 0; k < m.count; ++k)
+            for (int q = 0; q < c.points; ++q)
+                if (c.feature[q] == m.feature[k]) xi[k] = c.xi[q];
+        const double share = 1.0 / m.count;
+        c.f_n = c.f_t = 0.0;
+        c.sliding = false;
+        Vec2 centre = Vec2::Zero();
+        for (int k = 0; k < m.count; ++k) {
+            const Vec2& pt = m.point[k];
+            const Vec2 v_other = wall ? wall->velocityAt(pt) : Vec2(p_.vel[i] + crossZ(p_.omega[i], pt - p_.pos[i]));
+            const PointResult r = pointForce(c, xi[k], m.normal, m.overlap[k], pt, j, v_other, k_n, mu, share);
+            p_.force[j] += r.force;
+            p_.torque[j] += cross(pt - p_.pos[j], r.force);
+            if (!wall) {
+                p_.force[i] -= r.force;
+                p_.torque[i] -= cross(pt - p_.pos[i], r.force);
+            }
+            c.f_n += r.f_n;
+            c.f_t += r.f_t;
+            c.sliding |= r.sliding;
+            centre += r.f_n * pt;
+            c.xi[k] = xi[k];
+            c.feature[k] = m.feature[k];
+        }
+        c.points = uint8_t(m.count);
+        c.normal = m.normal;
+        c.point = c.f_n > 0 ? Vec2(centre / c.f_n) : m.point[0];
+        c.touching = true;
+        ++p_.contact_count[j];
+        if (!wall) ++p_.contact_count[i];
     };
 
     for (Contact& c : contacts_.particle) {
         const int i = c.i, j = c.j;
-        ContactPoint g;
-        if (!discDiscContact(p_.pos[i], p_.radius[i], p_.pos[j], p_.radius[j], g)) { apart(c); continue; }
         const double r_min = std::min(p_.radius[i], p_.radius[j]);
-        if (g.overlap > max_overlap_fraction_ * r_min) overlapBlowUp(i, g.overlap, r_min, fmt::format("particle {}", j).c_str());
-        const Vec2 ri = g.point - p_.pos[i];
-        const Vec2 v_i = p_.vel[i] + crossZ(p_.omega[i], ri);
-        const double r_roll = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-        const auto [f, m_roll] = evaluate(c, g, j, v_i, p_.omega[i], law_.k_n_pp, law_.mu_pp, r_roll);
-        ++p_.contact_count[i];
-        p_.force[j] += f;
-        p_.force[i] -= f;
-        p_.torque[j] += cross(g.point - p_.pos[j], f) + m_roll;
-        p_.torque[i] -= cross(ri, f) + m_roll;
+        ManifoldContact m;
+        if (p_.isDisc(i) && p_.isDisc(j)) {
+            ContactPoint g;
+            if (!discDiscContact(p_.pos[i], p_.radius[i], p_.pos[j], p_.radius[j], g)) { apart(c); continue; }
+            m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
+        } else {
+            m = particleManifold(p_, i, j, scale);
+            if (m.count == 0) { apart(c); continue; }
+        }
+        for (int k = 0; k < m.count; ++k)
+            if (m.overlap[k] > max_overlap_fraction_ * r_min) overlapBlowUp(i, m.overlap[k], r_min, fmt::format("particle {}", j).c_str());
+        applyManifold(c, m, i, nullptr, j, law_.k_n_pp, law_.mu_pp);
+        if (p_.isDisc(i) && p_.isDisc(j)) {
+            const double m_roll = rollingTorque(c, j, p_.omega[i], law_.k_n_pp, c.f_n, r_min * std::max(p_.radius[i], p_.radius[j]) / (p_.radius[i] + p_.radius[j]));
+            p_.torque[j] += m_roll;
+            p_.torque[i] -= m_roll;
+        }
     }
     for (Contact& c : contacts_.wall) {
         const WallState& w = wall_state_[c.j];
         const int i = c.i;
-        ContactPoint g;
-        if (!segmentDiscContact(w.a, w.b, p_.pos[i], p_.radius[i], g)) { apart(c); continue; }
-        if (g.overlap > max_overlap_fraction_ * p_.radius[i])
-            overlapBlowUp(i, g.overlap, p_.radius[i], fmt::format("wall '{}'", walls_[c.j].name).c_str());
-        const auto [f, m_roll] = evaluate(c, g, i, w.velocityAt(g.point), w.omega, law_.k_n_pw, law_.mu_pw, p_.radius[i]);
-        p_.force[i] += f;
-        p_.torque[i] += cross(g.point - p_.pos[i], f) + m_roll;
+        ManifoldContact m;
+        if (p_.isDisc(i)) {
+            ContactPoint g;
+            if (!segmentDiscContact(w.a, w.b, p_.pos[i], p_.radius[i], g)) { apart(c); continue; }
+            m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
+        } else {
+            m = segmentPolygonManifold(w.a, w.b, p_, i, scale);
+            if (m.count == 0) { apart(c); continue; }
+        }
+        for (int k = 0; k < m.count; ++k)
+            if (m.overlap[k] > max_overlap_fraction_ * p_.radius[i])
+                overlapBlowUp(i, m.overlap[k], p_.radius[i], fmt::format("wall '{}'", walls_[c.j].name).c_str());
+        applyManifold(c, m, -1, &w, i, law_.k_n_pw, law_.mu_pw);
+        if (p_.isDisc(i)) p_.torque[i] += rollingTorque(c, i, w.omega, law_.k_n_pw, c.f_n, p_.radius[i]);
     }
 }
 
@@ -327,6 +382,7 @@ void World::rotationCap()
 {
     if (!isParticleCap(law_.rolling)) return;
     for (size_t i = 0; i < p_.size(); ++i) {
+        if (!p_.isDisc(i)) continue;  // the cap stands in for angularity; polygons have their own
         const RotationCapResult r = applyRotationCap(law_.rolling, p_.torque[i], p_.m_lim[i]);
         p_.torque[i] = r.torque;
         p_.locked[i] = r.locked;

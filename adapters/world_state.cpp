@@ -10,7 +10,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-1";
+constexpr char kMagic[16] = "orehold-state-2";
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -58,6 +58,7 @@ void writeWorldState(std::ostream& out, const World& w)
     putArray(out, p.pos), putArray(out, p.vel), putArray(out, p.force), putArray(out, p.angle);
     putArray(out, p.omega), putArray(out, p.torque), putArray(out, p.radius), putArray(out, p.mass);
     putArray(out, p.inertia), putArray(out, p.m_lim), putArray(out, p.locked), putArray(out, p.contact_count);
+    putArray(out, p.shape), putArray(out, p.shapes);
     putArray(out, w.contacts().particle);
     putArray(out, w.contacts().wall);
 }
@@ -77,6 +78,10 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.radius, n, "radius"), r.getArray(p.mass, n, "mass"), r.getArray(p.inertia, n, "inertia");
     r.getArray(p.m_lim, n, "m_lim"), r.getArray(p.locked, n, "locked");
     r.getArray(p.contact_count, n, "contact_count");
+    r.getArray(p.shape, n, "shape");
+    r.getArray(p.shapes, UINT64_MAX, "shapes");
+    for (int32_t s : p.shape)
+        if (s >= int32_t(p.shapes.size())) throw SimulationError(fmt::format("{}: shape index out of range", source));
     std::vector<Contact> pc, wc;
     r.getArray(pc, UINT64_MAX, "particle contacts");
     r.getArray(wc, UINT64_MAX, "wall contacts");

@@ -74,8 +74,53 @@ TEST_CASE("outputs: particles.vtp holds one vertex per particle with every array
     const std::string vtp = particlesVtp(w);
     const size_t n = w.particles().size();
     CHECK(vtp.find(fmt::format("NumberOfPoints=\"{}\" NumberOfVerts=\"{}\"", n, n)) != std::string::npos);
-    for (const char* name : {"radius", "velocity", "omega", "contact_count", "force", "locked", "angle"})
+    for (const char* name : {"radius", "velocity", "omega", "contact_count", "force", "locked", "angle",
+                             "is_polygon"})
         CHECK_MESSAGE(vtp.find(fmt::format("Name=\"{}\"", name)) != std::string::npos, name);
+}
+
+TEST_CASE("outputs: polygons.vtp holds one polygon cell per polygonal particle")
+{
+    static const World w = test::outputPolygonScene();
+    const Particles& p = w.particles();
+    const size_t polygons = test::polygonCount(w);
+    REQUIRE(polygons == 12);
+    REQUIRE(polygons < p.size());
+    size_t corners = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+        if (!p.isDisc(i)) corners += p.shapes[p.shape[i]].count;
+
+    const std::string vtp = polygonsVtp(w);
+    CHECK(vtp.find(fmt::format("NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\""
+                               " NumberOfStrips=\"0\" NumberOfPolys=\"{}\"",
+                               corners, polygons)) != std::string::npos);
+    CHECK(vtp.find("<Polys>") != std::string::npos);
+    for (const char* name : {"particle_id", "speed", "contact_count", "connectivity", "offsets"})
+        CHECK_MESSAGE(vtp.find(fmt::format("Name=\"{}\"", name)) != std::string::npos, name);
+    // The last offset closes the last polygon at the total vertex count.
+    const size_t offsets = vtp.find("Name=\"offsets\"");
+    const size_t end = vtp.find("</DataArray>", offsets);
+    const size_t last = vtp.rfind('\n', vtp.rfind('\n', end) - 1);
+    CHECK(std::strtoull(vtp.c_str() + last + 1, nullptr, 10) == corners);
+
+    // particles.vtp still has a vertex per particle, and says which are polygons.
+    const std::string all = particlesVtp(w);
+    CHECK(all.find(fmt::format("NumberOfPoints=\"{}\" NumberOfVerts=\"{}\"", p.size(), p.size())) !=
+          std::string::npos);
+    CHECK(all.find("Name=\"is_polygon\"") != std::string::npos);
+
+    // Without polygons: an empty, well-formed PolyData.
+    const std::string none = polygonsVtp(scene());
+    CHECK(none.find("NumberOfPoints=\"0\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\""
+                    " NumberOfPolys=\"0\"") != std::string::npos);
+    CHECK(none.find("</VTKFile>") != std::string::npos);
+
+    // A snapshot of the mixed scene renders.
+    TempDir dir;
+    renderSnapshot(w, SnapshotDef{}, dir / "polygons.png", dir / "polygons.svg");
+    CHECK(readFile(dir / "polygons.png").rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+    CHECK(readFile(dir / "polygons.svg").find("<svg") != std::string::npos);
+    CHECK(leftoverTemporaries(dir.path) == 0);
 }
 
 TEST_CASE("outputs: contacts.vtp holds one line per touching contact; walls.vtp the walls")

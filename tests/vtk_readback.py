@@ -2,7 +2,8 @@
 """Reads the sample outputs back with VTK's own XML readers, as ParaView would.
 
 usage: vtk_readback.py WRITE_SAMPLE_OUTPUTS FOLDER
-Runs the writer into FOLDER, then checks the files against the counts it wrote alongside.
+Runs the writer into FOLDER, then checks the files against the counts it wrote alongside,
+polygons.vtp (polygon cells of a mixed disc and polygon scene) included.
 """
 import pathlib
 import subprocess
@@ -83,8 +84,33 @@ def main():
     if frame.GetNumberOfPoints() != counts["particles"]:
         fail(f"{path}: its frame has {frame.GetNumberOfPoints()} points, expected {counts['particles']}")
 
+    # The mixed scene: one polygon cell per polygonal particle, with its cell data; every
+    # particle (disc or polygon) still one vertex in particles.vtp, flagged by is_polygon.
+    path = folder / "polygons.vtp"
+    polygons = read(vtkXMLPolyDataReader(), path)
+    m = counts["polygons"]
+    if polygons.GetNumberOfPolys() != m or m <= 0:
+        fail(f"{path}: {polygons.GetNumberOfPolys()} polys, expected {m} (> 0)")
+    if polygons.GetNumberOfCells() != m:
+        fail(f"{path}: {polygons.GetNumberOfCells()} cells, expected {m}")
+    for k in range(m):
+        if not 3 <= polygons.GetCell(k).GetNumberOfPoints() <= 8:
+            fail(f"{path}: polygon {k} has {polygons.GetCell(k).GetNumberOfPoints()} vertices")
+    for name in ("particle_id", "speed", "contact_count"):
+        values = array(polygons.GetCellData(), name, path)
+        if values.shape[0] != m:
+            fail(f"{path}: '{name}' has shape {values.shape}")
+
+    path = folder / "mixed_particles.vtp"
+    mixed = read(vtkXMLPolyDataReader(), path)
+    if mixed.GetNumberOfPoints() != counts["mixed_particles"]:
+        fail(f"{path}: {mixed.GetNumberOfPoints()} points, expected {counts['mixed_particles']}")
+    flag = array(mixed.GetPointData(), "is_polygon", path)
+    if int(flag.sum()) != m:
+        fail(f"{path}: is_polygon marks {int(flag.sum())} particles, expected {m}")
+
     print(f"vtk_readback: {counts['particles']} particles, {counts['contacts']} contacts,"
-          f" {counts['walls']} walls read back")
+          f" {counts['walls']} walls, {m} polygons read back")
 
 
 if __name__ == "__main__":

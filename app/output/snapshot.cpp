@@ -141,20 +141,34 @@ void drawWalls(cairo_t* cr, const World& w, const Frame& f)
     }
 }
 
-void drawDiscs(cairo_t* cr, const World& w, const Field& field, const Frame& f)
+/// Discs and polygons, filled with their field colour and outlined; a disc also shows a spoke.
+void drawParticles(cairo_t* cr, const World& w, const Field& field, const Frame& f)
 {
     const Particles& p = w.particles();
     const double thin = std::max(0.5, f.width / 1500.0);
     cairo_set_line_width(cr, thin);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     for (size_t i = 0; i < p.size(); ++i) {
         const double cx = f.px(p.pos[i].x()), cy = f.py(p.pos[i].y()), r = p.radius[i] * f.scale;
         const Rgb c = viridis(field.unit(i));
         cairo_new_path(cr);
-        cairo_arc(cr, cx, cy, r, 0, 2 * kPi);
+        if (p.isDisc(i)) {
+            cairo_arc(cr, cx, cy, r, 0, 2 * kPi);
+        } else {
+            // The vertices turn with the polygon, so its rotation shows without a spoke.
+            const int count = p.shapes[p.shape[i]].count;
+            for (int k = 0; k < count; ++k) {
+                const Vec2 v = p.vertex(i, k);
+                if (k == 0) cairo_move_to(cr, f.px(v.x()), f.py(v.y()));
+                else cairo_line_to(cr, f.px(v.x()), f.py(v.y()));
+            }
+            cairo_close_path(cr);
+        }
         cairo_set_source_rgb(cr, c.r, c.g, c.b);
         cairo_fill_preserve(cr);
         cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
         cairo_stroke(cr);
+        if (!p.isDisc(i)) continue;
         // The radius at the disc's angle: rotation shows as a turning spoke.
         cairo_move_to(cr, cx, cy);
         cairo_line_to(cr, cx + r * std::cos(p.angle[i]), cy - r * std::sin(p.angle[i]));
@@ -247,7 +261,7 @@ void draw(cairo_surface_t* surface, const World& w, const SnapshotDef& def, cons
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_paint(cr.get());
     drawWalls(cr.get(), w, f);
-    drawDiscs(cr.get(), w, field, f);
+    drawParticles(cr.get(), w, field, f);
     if (def.force_chains) drawForceChains(cr.get(), w, f);
     drawLegend(cr.get(), w, field, f);
     check(cairo_status(cr.get()), path);

@@ -8,15 +8,15 @@ namespace oh {
 
 namespace {
 
-void pieceBegin(std::string& s, size_t points, size_t verts, size_t lines)
+void pieceBegin(std::string& s, size_t points, size_t verts, size_t lines, size_t polys = 0)
 {
     fmt::format_to(std::back_inserter(s),
                    "<?xml version=\"1.0\"?>\n"
                    "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                    "  <PolyData>\n"
                    "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\""
-                   " NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                   points, verts, lines);
+                   " NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
+                   points, verts, lines, polys);
 }
 
 void pieceEnd(std::string& s) { s += "    </Piece>\n  </PolyData>\n</VTKFile>\n"; }
@@ -57,6 +57,18 @@ void cells(std::string& s, const char* tag, size_t n, int size)
     fmt::format_to(std::back_inserter(s), "      </{}>\n", tag);
 }
 
+/// <Polys>: cell k takes the next size[k] points, in order.
+void polys(std::string& s, const std::vector<int>& size)
+{
+    std::vector<int64_t> offset;
+    int64_t end = 0;
+    for (int m : size) offset.push_back(end += m);
+    s += "      <Polys>\n";
+    dataArray(s, "Int64", "connectivity", 1, size_t(end), [](size_t k, int) { return int64_t(k); });
+    dataArray(s, "Int64", "offsets", 1, offset.size(), [&](size_t k, int) { return offset[k]; });
+    s += "      </Polys>\n";
+}
+
 std::string xmlAttribute(const std::string& text)
 {
     std::string out;
@@ -88,9 +100,38 @@ std::string particlesVtp(const World& w)
     dataArray(s, "Float64", "force", 3, n, [&](size_t k, int c) { return component(p.force[k], c); });
     dataArray(s, "Int32", "locked", 1, n, [&](size_t k, int) { return int(p.locked[k]); });
     dataArray(s, "Float64", "angle", 1, n, [&](size_t k, int) { return p.angle[k]; });
+    dataArray(s, "Int32", "is_polygon", 1, n, [&](size_t k, int) { return int(!p.isDisc(k)); });
     s += "      </PointData>\n";
     points(s, n, p.pos);
     cells(s, "Verts", n, 1);
+    pieceEnd(s);
+    return s;
+}
+
+std::string polygonsVtp(const World& w)
+{
+    const Particles& p = w.particles();
+    std::vector<Vec2> corner;  // every polygon's vertices, polygon after polygon
+    std::vector<int> size;     // vertices per polygon
+    std::vector<size_t> index; // particle per polygon
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (p.isDisc(i)) continue;
+        const int count = p.shapes[p.shape[i]].count;
+        for (int k = 0; k < count; ++k) corner.push_back(p.vertex(i, k));
+        size.push_back(count);
+        index.push_back(i);
+    }
+    const size_t n = index.size();
+    std::string s;
+    pieceBegin(s, corner.size(), 0, 0, n);
+    s += "      <CellData Scalars=\"speed\">\n";
+    dataArray(s, "Int32", "particle_id", 1, n, [&](size_t k, int) { return int(index[k]); });
+    dataArray(s, "Float64", "speed", 1, n, [&](size_t k, int) { return p.vel[index[k]].norm(); });
+    dataArray(s, "Int32", "contact_count", 1, n,
+              [&](size_t k, int) { return int(p.contact_count[index[k]]); });
+    s += "      </CellData>\n";
+    points(s, corner.size(), corner);
+    polys(s, size);
     pieceEnd(s);
     return s;
 }

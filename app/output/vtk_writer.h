@@ -1,7 +1,7 @@
 #pragma once
-// ParaView input: XML VTK PolyData (.vtp, ASCII) for particles, the contact network and walls,
-// and .pvd collections that put the frames on a time axis. Returned as text, to be written with
-// writeFileAtomically (atomic_file.h). Points are 3D with z = 0.
+// ParaView input: XML VTK PolyData (.vtp, ASCII) for particles, polygon outlines, the contact
+// network and walls, and .pvd collections that put the frames on a time axis. Returned as text,
+// to be written with writeFileAtomically (atomic_file.h). Points are 3D with z = 0.
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,9 +10,15 @@
 
 namespace oh {
 
-/// One vertex per particle. Point data: radius (m), velocity (m/s, 3 components), omega (rad/s),
-/// contact_count, force (N/m, 3 components), locked (0/1), angle (rad).
+/// One vertex per particle (disc or polygon) at its centre. Point data: radius (m; a polygon's
+/// bounding radius), velocity (m/s, 3 components), omega (rad/s), contact_count, force (N/m,
+/// 3 components), locked (0/1), angle (rad), is_polygon (0/1).
 std::string particlesVtp(const World& w);
+
+/// One polygon cell per polygonal particle, its points the world-frame vertices (counter-
+/// clockwise). Cell data: particle_id (index in w.particles()), speed (m/s), contact_count.
+/// Without polygons, an empty PolyData (no points, no cells).
+std::string polygonsVtp(const World& w);
 
 /// One line per touching contact: particle centre to particle centre, or particle centre to the
 /// contact point on a wall. Cell data: normal_force, tangential_force (N/m), sliding (0/1).

@@ -34,7 +34,7 @@ Particles layerOf(const Particles& all, int k, int n)
 {
     const size_t begin = all.size() * size_t(k) / size_t(n), end = all.size() * size_t(k + 1) / size_t(n);
     Particles p;
-    for (size_t i = begin; i < end; ++i) p.addDisc(all.pos[i], all.radius[i], all.mass[i] / (M_PI * all.radius[i] * all.radius[i]));
+    for (size_t i = begin; i < end; ++i) p.appendFrom(all, i);
     return p;
 }
 

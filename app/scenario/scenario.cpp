@@ -119,7 +119,15 @@ void readContact(Section s, ContactLawDef& c)
 
 void readParticles(Section s, ScenarioDef& sc)
 {
-    s.choice("shape", "disc", {"disc"});
+    ShapeDef& sh = sc.shapes;
+    sh.shape = s.choice("shape", sh.shape, {"disc", "polygon"});
+    if (sh.shape == "polygon") {
+        sh.polygon = s.choice("polygon", sh.polygon, {"regular", "irregular"});
+        sh.sides = int(s.integer("sides", sh.sides, 3, 8));
+        sh.elongation = s.number("elongation", sh.elongation, 1.0, 4.0, "[1, 4]");
+        sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
+        sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
+    }
     SizeDistributionDef& d = sc.sizes;
     if (s.has("radii")) {
         d.radii_m = s.quantities("radii", Dim::length, 1e-9, 10, "> 0 mm");

@@ -33,6 +33,15 @@ struct FillDef {
     double packing_fraction = 0.82; ///< settled 2D packing, to turn fill_height into a count
 };
 
+struct ShapeDef {
+    std::string shape = "disc";     ///< disc | polygon
+    std::string polygon = "regular";///< regular | irregular
+    int sides = 6;                  ///< regular: sides; irregular: points the hull is taken of (3-8)
+    double elongation = 1.0;        ///< irregular: aspect ratio of the ellipse the points lie on
+    double angularity = 0.2;        ///< irregular: radial jitter of the points, 0..0.9
+    double polygon_fraction = 1.0;  ///< share of the particles that are polygons (the rest discs)
+};
+
 struct EventDef {
     std::string type;              ///< remove_wall | tilt
     double at_s = 0;               ///< after the end of settling
@@ -75,6 +84,7 @@ struct ScenarioDef {
     uint64_t seed = 1;
     WorldDef world;
     SizeDistributionDef sizes;
+    ShapeDef shapes;
     FillDef fill;
     ContainerDef container;
     ProcedureDef procedure;

@@ -42,7 +42,44 @@ double meanSquaredRadius(const SizeDistributionDef& d)
     return sum / d.classes;
 }
 
-double latticeCell(const ScenarioDef& s) { return 2.0 * largestRadius(s.sizes) * 1.05; }
+/// The polygons of the scenario at unit equivalent radius, one per particle (empty for discs):
+/// drawn from their own seeded stream, so the radii stay those of the disc scenario.
+std::vector<PolygonShape> unitShapes(const ScenarioDef& s, int n)
+{
+    std::vector<PolygonShape> out;
+    if (s.shapes.shape != "polygon") return out;
+    Rng rng(s.seed ^ 0x5eedull);
+    for (int k = 0; k < n; ++k) {
+        const bool poly = rng.uniform() < s.shapes.polygon_fraction;
+        PolygonShape shape;  // count = 0: a disc
+        if (poly) shape = s.shapes.polygon == "regular" ? regularPolygon(s.shapes.sides, 1.0, 2.0 * M_PI * rng.uniform())
+                                                        : irregularPolygon(rng, s.shapes.sides, 1.0, s.shapes.elongation, s.shapes.angularity);
+        out.push_back(shape);
+    }
+    return out;
+}
+
+/// How much larger than its equivalent disc the widest shape reaches: the lattice is laid out
+/// for particles this much bigger, so that no polygon overlaps a neighbour at the start.
+double boundFactor(const std::vector<PolygonShape>& shapes)
+{
+    double f = 1.0;
+    for (const PolygonShape& p : shapes) f = std::max(f, p.bounding_radius);
+    return f;
+}
+
+SizeDistributionDef scaledSizes(SizeDistributionDef d, double f)
+{
+    d.r_min_m *= f, d.r_max_m *= f;
+    for (double& r : d.radii_m) r *= f;
+    return d;
+}
+
+double latticeCell(const ScenarioDef& s)
+{
+    const double f = boundFactor(unitShapes(s, scenarioParticleCount(s)));
+    return 2.0 * largestRadius(s.sizes) * f * 1.05;
+}
 
 /// Lattice height needed for the particle count in a box (rows of the fill lattice).
 double boxFillTop(const ScenarioDef& s)
@@ -119,20 +156,33 @@ Particles scenarioParticles(const ScenarioDef& s)
     const double top = s.container.type == "box" ? (s.container.top ? s.container.height_m : boxFillTop(s))
                                                  : s.fill.fill_top_m;
     const Region r = fillRegion(s, top);
+    const std::vector<PolygonShape> shapes = unitShapes(s, n);
+    const double bound = boundFactor(shapes);
     LatticeFillDef f;
     f.x_min_m = r.x0, f.x_max_m = r.x1, f.y_min_m = r.y0, f.y_max_m = r.y1;
     f.seed = s.seed;
     f.density_kg_m3 = s.world.material.density_kg_m3;
     Particles sites;
     try {
-        sites = latticeFill(f, s.sizes);
+        sites = latticeFill(f, scaledSizes(s.sizes, bound));
     } catch (const InputError&) {
         sites = Particles();
     }
     const std::vector<WallDef> walls = containerWalls(s);
     Particles p;
-    for (size_t i = 0; i < sites.size() && p.size() < size_t(n); ++i)
-        if (enclosed(walls, sites.pos[i], sites.radius[i])) p.addDisc(sites.pos[i], sites.radius[i], f.density_kg_m3);
+    for (size_t i = 0; i < sites.size() && p.size() < size_t(n); ++i) {
+        if (!enclosed(walls, sites.pos[i], sites.radius[i])) continue;
+        const double r_equiv = sites.radius[i] / bound;
+        const PolygonShape* unit = shapes.empty() ? nullptr : &shapes[p.size()];
+        if (!unit || unit->count == 0) {
+            p.addDisc(sites.pos[i], r_equiv, f.density_kg_m3);
+            continue;
+        }
+        PolygonShape shape = *unit;
+        for (int k = 0; k < shape.count; ++k) shape.v[k] *= r_equiv;
+        shape.bounding_radius *= r_equiv;
+        p.addPolygon(sites.pos[i], shape, f.density_kg_m3);
+    }
     if (p.size() == 0 && s.container.type != "box")
         throw InputError("container.walls: the walls enclose no room for particles in the fill region (each "
                          "particle needs a wall below it and on both sides; check the segments close the hold)");

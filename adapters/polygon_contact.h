@@ -1,0 +1,28 @@
+#pragma once
+// Contact geometry of polygons from Box2D's manifolds (b2CollidePolygons,
+// b2CollidePolygonAndCircle, b2CollideEdgeAndPolygon). Each pair is evaluated in a frame local to
+// it (origin at the first body, Box2D length units), so that float keeps its precision for the
+// overlap: about 1e-7 of a particle size, not of the distance from the world origin. Polygon and
+// edge skins (m_radius) are set to 0: the overlap is the true one.
+#include <cstdint>
+
+#include "particles.h"
+
+namespace oh {
+
+struct ManifoldContact {
+    int count = 0;          ///< 0 (apart), 1 or 2 points
+    Vec2 normal;            ///< unit, from the first body (or the wall) to the second
+    double overlap[2];      ///< m, per point
+    Vec2 point[2];          ///< m, middle of the overlap at each point
+    uint32_t feature[2];    ///< Box2D's contact feature key: matches a point from step to step
+};
+
+/// Polygon or disc i against polygon or disc j (at least one a polygon). units_per_m: the
+/// adapter's Box2D length unit.
+ManifoldContact particleManifold(const Particles& p, int i, int j, double units_per_m);
+
+/// The segment [a, b] against polygon j.
+ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j, double units_per_m);
+
+} // namespace oh

@@ -1,0 +1,165 @@
+// Polygonal particles: exact mass properties, resting and sliding on walls, tipping, momentum in
+// a collision, and a settled box carrying its weight.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "packing.h"
+#include "scenes.h"
+#include "wall_sensors.h"
+
+using namespace oh;
+using namespace oh::test;
+
+namespace {
+
+PolygonShape rectangle(double w, double h)
+{
+    return makeShape({Vec2(0, 0), Vec2(w, 0), Vec2(w, h), Vec2(0, h)});
+}
+
+/// One polygon resting on a long floor, gravity tilted by theta (the floor slopes down to +x).
+World polygonOnIncline(WorldDef def, const PolygonShape& s, double theta, double lift = 0.0)
+{
+    def.gravity_m_s2 = 9.81 * Vec2(std::sin(theta), -std::cos(theta));
+    double bottom = 0;
+    for (int k = 0; k < s.count; ++k) bottom = std::min(bottom, s.v[k].y());
+    Particles p;
+    p.addPolygon(Vec2(0.0, -bottom + lift), s, def.material.density_kg_m3);
+    std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
+    return World(def, std::move(p), std::move(walls));
+}
+
+} // namespace
+
+TEST_CASE("polygon mass properties are exact")
+{
+    const double a = 0.01;
+    const PolygonMass sq = polygonMass({Vec2(0, 0), Vec2(a, 0), Vec2(a, a), Vec2(0, a)});
+    CHECK(sq.area == doctest::Approx(a * a).epsilon(1e-14));
+    CHECK((sq.centroid - Vec2(a / 2, a / 2)).norm() < 1e-16);
+    CHECK(sq.polar == doctest::Approx(a * a * a * a / 6).epsilon(1e-12));
+    for (int n = 3; n <= 8; ++n) {
+        const PolygonShape s = regularPolygon(n, 4e-3, 0.3);
+        const PolygonMass m = polygonMass(std::vector<Vec2>(s.v, s.v + s.count));
+        CHECK(m.area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12));
+        CHECK(m.centroid.norm() < 1e-15);
+    }
+    Rng rng(5);
+    const PolygonShape irr = irregularPolygon(rng, 7, 4e-3, 1.5, 0.3);
+    CHECK(irr.count >= 3);
+    CHECK(polygonMass(std::vector<Vec2>(irr.v, irr.v + irr.count)).area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12));
+}
+
+TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, no rotation drift")
+{
+    WorldDef def;
+    def.contact.rolling = "none";
+    World w = polygonOnIncline(def, rectangle(8e-3, 8e-3), 0.0);
+    w.advanceTo(0.3);
+    const double angle0 = w.particles().angle[0];
+    w.advanceTo(0.8);
+    const double mg = w.particles().mass[0] * 9.81;
+    REQUIRE(w.contacts().wall.size() == 1);
+    CHECK(w.contacts().wall[0].points == 2);
+    CHECK(std::abs(w.contacts().wall[0].f_n / mg - 1.0) < 1e-6);
+    CHECK(std::abs(w.particles().angle[0]) < 1e-6);
+    CHECK(std::abs(w.particles().angle[0] - angle0) < 1e-9);
+}
+
+TEST_CASE("a square on an incline sticks below tan(theta) = mu and slides above it")
+{
+    WorldDef def;
+    def.contact.rolling = "none";
+    // phi_w = 30 deg.
+    World stick = polygonOnIncline(def, rectangle(8e-3, 8e-3), deg(25));
+    stick.advanceTo(0.2);
+    const double x0 = stick.particles().pos[0].x();
+    stick.advanceTo(0.6);
+    CHECK(std::abs(stick.particles().pos[0].x() - x0) < 1e-7);
+
+    World slide = polygonOnIncline(def, rectangle(8e-3, 8e-3), deg(40));
+    slide.advanceTo(0.05);
+    const double v0 = slide.particles().vel[0].x(), t0 = slide.time();
+    slide.advanceTo(0.25);
+    const double a = (slide.particles().vel[0].x() - v0) / (slide.time() - t0);
+    const double expect = 9.81 * (std::sin(deg(40)) - std::tan(deg(30)) * std::cos(deg(40)));
+    CHECK(a == doctest::Approx(expect).epsilon(0.01));
+}
+
+TEST_CASE("a tall rectangle tips over once its centre of mass passes the corner")
+{
+    WorldDef def;
+    def.contact.rolling = "none";
+    def.contact.friction_wall_deg = 60;  // no sliding: tipping alone
+    // Width 4 mm, height 16 mm: tips at tan(theta) = 4/16, theta = 14.0 deg.
+    World stands = polygonOnIncline(def, rectangle(4e-3, 16e-3), deg(11));
+    stands.advanceTo(0.5);
+    CHECK(std::abs(stands.particles().angle[0]) < 1e-3);
+    World tips = polygonOnIncline(def, rectangle(4e-3, 16e-3), deg(17));
+    tips.advanceTo(0.5);
+    CHECK(std::abs(tips.particles().angle[0]) > 0.5);
+}
+
+TEST_CASE("two polygons colliding conserve linear and angular momentum to 1e-9 (damping off)")
+{
+    WorldDef def;
+    def.gravity_m_s2 = Vec2::Zero();
+    def.contact.damping = "none";
+    def.contact.rolling = "none";
+    Particles p;
+    p.addPolygon(Vec2(0, 0), regularPolygon(5, 4e-3, 0.1), 3000);
+    p.addPolygon(Vec2(0.0095, 0.002), regularPolygon(6, 4e-3, 0.7), 3000);
+    p.vel[0] = Vec2(0.2, 0.01);
+    p.vel[1] = Vec2(-0.2, 0);
+    p.omega[0] = 3.0;
+    World w(def, std::move(p), {});
+    auto momentum = [&](Vec2& lin, double& ang) {
+        const Particles& q = w.particles();
+        lin.setZero();
+        ang = 0;
+        for (size_t i = 0; i < q.size(); ++i) {
+            lin += q.mass[i] * q.vel[i];
+            ang += cross(q.pos[i], q.mass[i] * q.vel[i]) + q.inertia[i] * q.omega[i];
+        }
+    };
+    Vec2 l0, l1;
+    double a0, a1;
+    momentum(l0, a0);
+    bool touched = false;
+    while (w.time() < 0.05) {
+        w.step();
+        touched |= w.contacts().touchingCount() > 0;
+    }
+    momentum(l1, a1);
+    CHECK(touched);
+    CHECK((l1 - l0).norm() < 1e-9 * l0.norm());
+    CHECK(std::abs(a1 - a0) < 1e-9 * std::abs(a0));
+}
+
+TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within 0.1 %")
+{
+    LatticeFillDef fill;
+    fill.x_max_m = 0.1;
+    fill.y_max_m = 0.4;
+    fill.count = 150;
+    Particles sites = latticeFill(fill, SizeDistributionDef{});
+    Particles p;
+    Rng rng(11);
+    for (size_t i = 0; i < sites.size(); ++i)
+        p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
+    WorldDef def;
+    def.contact.rolling = "none";
+    World w(def, std::move(p), boxWalls(0.1, 0.4, false));
+    w.advanceTo(1.5);
+    WallSensors sensors(w, WallSensorDef{});
+    sensors.reset(w.time());
+    for (int k = 0; k < 200; ++k) {
+        w.step();
+        sensors.observe(w);
+    }
+    const double carried = sensors.profile(0, w.time()).normal_force_n - sensors.profile(1, w.time()).shear_force_n -
+                           sensors.profile(2, w.time()).shear_force_n;
+    INFO("kinetic energy " << w.kineticEnergy() << " J/m");
+    CHECK(std::abs(carried / (w.totalMass() * 9.81) - 1.0) < 1e-3);
+}
