@@ -1,6 +1,10 @@
 #include "polygon_contact.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "contact_geometry.h"
 
 #include <box2d/b2_circle_shape.h>
 #include <box2d/b2_collision.h>
@@ -46,9 +50,11 @@ struct Outline {
 Outline polygonOutline(const Particles& p, int i, const Vec2& origin)
 {
     Outline o;
-    o.count = p.shapes[p.shape[i]].count;
-    for (int k = 0; k < o.count; ++k) o.v[k] = p.vertex(i, k) - origin;
+    const PolygonShape& s = p.shapes[p.shape[i]];
+    const double c = std::cos(p.angle[i]), sn = std::sin(p.angle[i]);
+    o.count = s.count;
     o.centre = p.pos[i] - origin;
+    for (int k = 0; k < o.count; ++k) o.v[k] = o.centre + Vec2(c * s.v[k].x() - sn * s.v[k].y(), sn * s.v[k].x() + c * s.v[k].y());
     return o;
 }
 
@@ -132,22 +138,37 @@ ManifoldContact fromManifold(const b2Manifold& m, const b2Transform& xa, const O
 
 } // namespace
 
-ManifoldContact particleManifold(const Particles& p, int i, int j, double s)
+struct Box2dPolygons::Table {
+    std::vector<b2PolygonShape> shapes;
+};
+
+Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(std::make_unique<Table>()), scale_(units_per_m)
 {
+    for (const PolygonShape& shape : p.shapes) table_->shapes.push_back(box2dPolygon(shape, units_per_m));
+}
+
+Box2dPolygons::~Box2dPolygons() = default;
+
+ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons)
+{
+    const double s = polygons.unitsPerMetre();
+    const auto& table = polygons.table().shapes;
     const Vec2 origin = p.pos[i];
+    // Bounding circles apart: no contact, and no need to ask Box2D (most candidate pairs).
+    const double reach = p.radius[i] + p.radius[j];
+    if ((p.pos[j] - origin).squaredNorm() >= reach * reach) return ManifoldContact{};
     const b2Transform xa = transformOf(Vec2::Zero(), p.angle[i], s);
     const b2Transform xb = transformOf(p.pos[j] - origin, p.angle[j], s);
     b2Manifold m;
     if (!p.isDisc(i) && !p.isDisc(j)) {
-        const b2PolygonShape a = box2dPolygon(p.shapes[p.shape[i]], s), b = box2dPolygon(p.shapes[p.shape[j]], s);
-        b2CollidePolygons(&m, &a, xa, &b, xb);
+        b2CollidePolygons(&m, &table[p.shape[i]], xa, &table[p.shape[j]], xb);
         return fromManifold(m, xa, polygonOutline(p, i, origin), xb, polygonOutline(p, j, origin), origin, s);
     }
     // One disc: Box2D wants the polygon first; the normal is turned round if the disc is i.
     const bool disc_first = p.isDisc(i);
     const int poly = disc_first ? j : i, disc = disc_first ? i : j;
     const b2Transform xp = disc_first ? xb : xa, xd = disc_first ? xa : xb;
-    const b2PolygonShape a = box2dPolygon(p.shapes[p.shape[poly]], s);
+    const b2PolygonShape& a = table[p.shape[poly]];
     b2CircleShape c;
     c.m_p.SetZero();
     c.m_radius = float(p.radius[disc] * s);
@@ -160,14 +181,17 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, double s)
     return out;
 }
 
-ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j, double s)
+ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j, const Box2dPolygons& polygons)
 {
+    const double s = polygons.unitsPerMetre();
     const Vec2 origin = p.pos[j];
+    ContactPoint near;
+    if (!segmentDiscContact(a, b, origin, p.radius[j], near)) return ManifoldContact{};  // bounding circle clear
     b2EdgeShape edge;
     edge.SetTwoSided(b2Vec2(float((a.x() - origin.x()) * s), float((a.y() - origin.y()) * s)),
                      b2Vec2(float((b.x() - origin.x()) * s), float((b.y() - origin.y()) * s)));
     edge.m_radius = 0.0f;
-    const b2PolygonShape poly = box2dPolygon(p.shapes[p.shape[j]], s);
+    const b2PolygonShape& poly = polygons.table().shapes[p.shape[j]];
     const b2Transform xe = b2Transform(b2Vec2(0, 0), b2Rot(0)), xp = transformOf(Vec2::Zero(), p.angle[j], s);
     b2Manifold m;
     b2CollideEdgeAndPolygon(&m, &edge, xe, &poly, xp);

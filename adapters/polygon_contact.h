@@ -5,6 +5,7 @@
 // overlap: about 1e-7 of a particle size, not of the distance from the world origin. Polygon and
 // edge skins (m_radius) are set to 0: the overlap is the true one.
 #include <cstdint>
+#include <memory>
 
 #include "particles.h"
 
@@ -18,11 +19,26 @@ struct ManifoldContact {
     uint32_t feature[2];    ///< Box2D's contact feature key: matches a point from step to step
 };
 
-/// Polygon or disc i against polygon or disc j (at least one a polygon). units_per_m: the
-/// adapter's Box2D length unit.
-ManifoldContact particleManifold(const Particles& p, int i, int j, double units_per_m);
+/// The particles' shapes as Box2D polygons in Box2D length units, built once (shapes change only
+/// when particles are added, removed or restored) rather than for every pair at every step.
+class Box2dPolygons {
+public:
+    Box2dPolygons(const Particles& p, double units_per_m);
+    ~Box2dPolygons();
+    struct Table;
+    const Table& table() const { return *table_; }
+    double unitsPerMetre() const { return scale_; }
+
+private:
+    std::unique_ptr<Table> table_;
+    double scale_;
+};
+
+/// Polygon or disc i against polygon or disc j (at least one a polygon).
+ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons);
 
 /// The segment [a, b] against polygon j.
-ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j, double units_per_m);
+ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j,
+                                       const Box2dPolygons& polygons);
 
 } // namespace oh

@@ -83,6 +83,7 @@ void World::setRotationLimits(size_t first)
 
 void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history)
 {
+    polygons_ = std::make_unique<Box2dPolygons>(p_, broadphase_.unitsPerMetre());
     broadphase_.clear();
     particle_proxy_.resize(p_.size());
     particle_moved_.assign(p_.size(), 1);
@@ -262,7 +263,6 @@ void World::contactForces()
         p_.contact_count[i] = 0;
     }
     const bool contact_rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
-    const double scale = broadphase_.unitsPerMetre();
 
     // One contact point between body i (a particle, or a wall) and particle j: the relative
     // velocity of j's material point, then normal -> damping -> tangential. `share` splits the
@@ -346,7 +346,7 @@ void World::contactForces()
             if (!discDiscContact(p_.pos[i], p_.radius[i], p_.pos[j], p_.radius[j], g)) { apart(c); continue; }
             m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
         } else {
-            m = particleManifold(p_, i, j, scale);
+            m = particleManifold(p_, i, j, *polygons_);
             if (m.count == 0) { apart(c); continue; }
         }
         for (int k = 0; k < m.count; ++k)
@@ -367,7 +367,7 @@ void World::contactForces()
             if (!segmentDiscContact(w.a, w.b, p_.pos[i], p_.radius[i], g)) { apart(c); continue; }
             m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
         } else {
-            m = segmentPolygonManifold(w.a, w.b, p_, i, scale);
+            m = segmentPolygonManifold(w.a, w.b, p_, i, *polygons_);
             if (m.count == 0) { apart(c); continue; }
         }
         for (int k = 0; k < m.count; ++k)

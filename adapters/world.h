@@ -14,6 +14,7 @@
 #include "contact_law/contact_law.h"
 #include "contact_list.h"
 #include "material.h"
+#include "polygon_contact.h"
 #include "particles.h"
 #include "time_step.h"
 #include "walls.h"
@@ -106,6 +107,7 @@ private:
     std::vector<int> particle_proxy_, wall_proxy_;
     std::vector<uint8_t> particle_moved_, wall_moved_;
     ContactList contacts_;
+    std::unique_ptr<Box2dPolygons> polygons_;
 };
 
 } // namespace oh

@@ -1,13 +1,17 @@
 // Benchmark (not a test): settles ~2800 discs of radius 3-5 mm in the paper's 400 x 450 mm box,
 // then times a fixed number of steps of the settled packing. Prints particle-steps/s, contacts
 // per particle and peak memory. Run several times and quote the median: this machine is shared.
+//   orehold_bench [steps] [repeats] [disc|pentagon|hexagon|octagon|irregular]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <string>
+
 #include "packing.h"
+#include "random.h"
 #include "world.h"
 
 int main(int argc, char** argv)
@@ -15,13 +19,28 @@ int main(int argc, char** argv)
     using namespace oh;
     const int steps = argc > 1 ? std::atoi(argv[1]) : 20000;
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+    const std::string shape = argc > 3 ? argv[3] : "disc";
+    // Polygons reach beyond their equivalent disc: lay the lattice out for discs this much bigger.
+    const double bound = shape == "disc" ? 1.0 : 1.45;
+    SizeDistributionDef sizes;
+    sizes.r_min_m *= bound, sizes.r_max_m *= bound;
     LatticeFillDef fill;
-    fill.y_max_m = 1.0;
+    fill.y_max_m = 2.0;
     fill.count = 2800;
+    const Particles sites = latticeFill(fill, sizes);
+    Particles particles;
+    Rng rng(3);
+    for (size_t i = 0; i < sites.size(); ++i) {
+        const double r = sites.radius[i] / bound, turn = 2 * M_PI * rng.uniform();
+        if (shape == "disc") particles.addDisc(sites.pos[i], r, fill.density_kg_m3);
+        else if (shape == "irregular") particles.addPolygon(sites.pos[i], irregularPolygon(rng, 6, r, 1.3, 0.2), fill.density_kg_m3);
+        else particles.addPolygon(sites.pos[i], regularPolygon(shape == "pentagon" ? 5 : shape == "hexagon" ? 6 : 8, r, turn), fill.density_kg_m3);
+    }
     WorldDef def;
-    World w(def, latticeFill(fill, SizeDistributionDef{}), boxWalls(0.4, 1.0, false));
+    if (shape != "disc") def.contact.rolling = "none";
+    World w(def, particles, boxWalls(0.4, 2.0, false));
     const auto t_settle = std::chrono::steady_clock::now();
-    w.advanceTo(1.5);
+    w.advanceTo(shape == "disc" ? 1.5 : 2.5);
     const double settle_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count();
     fmt::print("settled {} discs for {:.2f} s simulated ({} steps, dt {:.3g} s) in {:.1f} s wall; "
                "kinetic energy {:.3e} J/m\n",
@@ -32,9 +51,9 @@ int main(int argc, char** argv)
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         struct rusage ru;
         getrusage(RUSAGE_SELF, &ru);
-        fmt::print("settled box: {} particles x {} steps in {:.3f} s: {:.3e} particle-steps/s, "
+        fmt::print("settled box ({}): {} particles x {} steps in {:.3f} s: {:.3e} particle-steps/s, "
                    "{:.2f} contacts per particle, peak memory {:.1f} MiB\n",
-                   w.particles().size(), steps, sec, double(w.particles().size()) * steps / sec,
+                   shape, w.particles().size(), steps, sec, double(w.particles().size()) * steps / sec,
                    double(w.contacts().touchingCount()) / w.particles().size(), ru.ru_maxrss / 1024.0);
     }
 }

@@ -156,7 +156,7 @@ def fmt(x, d=1):
     return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{d}f}"
 
 
-def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings, default_reading):
+def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings, default_reading, extra=()):
     L = []
     L.append("# orehold against Yoshikawa, Maeda & Etoh (2007)\n")
     L.append(f"Mode: **{results['mode']}**; all runs took {results['wall_seconds'] / 60:.1f} min. "
@@ -247,11 +247,13 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
             L.append(f"| {deg} deg | {method} | {inc['low_wall_mean']:.2f} | {inc['high_wall_mean']:.2f} | {inc['bottom_mean']:.2f} |")
     for method in tilts:
         L.append(f"\n![fig9 {method}](fig9_tilt_increments_{method}.png)")
+    L.append("")
+    L.extend(extra)
     L.append("\n## Readings where the paper is silent\n")
     for reading, sets in readings.items():
         L.append(f"- {reading}: `{' '.join(sets)}`" + (" (default)" if reading == default_reading else ""))
     L.append("- Tilt: walls rotate about the bottom centre; `method = \"gravity\"` rotates gravity instead.")
     L.append("- Radii 3.0-5.0 mm (NOTES.md), density 3000 kg/m3, nu = 0.3, K_t/K_n = 2(1-nu)/(2-nu), "
-             "tangential damping 0.3 of critical.")
+             "tangential damping critical (zeta_t = 1).")
     with open(os.path.join(out, "index.md"), "w") as f:
         f.write("\n".join(L) + "\n")

@@ -19,9 +19,10 @@ struct ContactLawDef {
     std::string damping = "ratio";      ///< ratio | restitution | none
     double damping_ratio = 1.0;         ///< zeta of critical, normal (the paper: critical)
     double restitution = 0.5;           ///< e, when damping = restitution
-    /// Tangential dashpot ratio of critical. Not 1: see the notes on the tangential dashpot in
-    /// README.md (a critical tangential dashpot keeps sliding contacts chattering).
-    double tangential_damping_ratio = 0.3;
+    /// Tangential dashpot ratio of critical (the paper: critical). C_t is set from the
+    /// translational m_eff; the time step accounts for the tangential mode's smaller mass, which
+    /// is what keeps a critical tangential dashpot stable (README.md, "Tangential damping").
+    double tangential_damping_ratio = 1.0;
 
     std::string tangential = "linear_history"; ///< linear_history | none
     /// K_t / K_n. Default: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.

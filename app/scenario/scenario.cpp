@@ -17,7 +17,7 @@ constexpr double kInf = INFINITY;
 constexpr double kDeg = M_PI / 180.0;
 
 /// Puts "a.b.c = value" (value in TOML syntax) into the root table, creating tables on the way.
-void applyOverride(toml::table& root, const std::string& file, const std::string& kv)
+void applyOverride(toml::table& root, const std::string& file, const std::string& kv, Origins& origins)
 {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -40,6 +40,7 @@ void applyOverride(toml::table& root, const std::string& file, const std::string
         if (!t) throw InputError(fmt::format("{} (--set): {}: '{}' is not a table", file, key, part));
     }
     t->insert_or_assign(key.substr(start), *parsed.get("v"));
+    origins.recordOverride(key, *parsed.get("v"));
 }
 
 /// Lays `over` onto `base`: tables merge key by key, anything else replaces.
@@ -65,19 +66,23 @@ toml::table parseFile(const std::string& path)
 
 /// A scenario may start from another: `base = "static_box.toml"` (relative to its own folder)
 /// takes every key of that file, then its own keys on top.
-toml::table parseWithBase(const std::string& path, int depth)
+toml::table parseWithBase(const std::string& path, int depth, Origins& origins)
 {
     toml::table t = parseFile(path);
     const toml::node* b = t.get("base");
-    if (!b) return t;
+    if (!b) {
+        origins.record(t, "", path);
+        return t;
+    }
     const auto rel = b->value<std::string>();
     if (!rel) throw InputError(fmt::format("{}:{}: base: expected a file name", path, b->source().begin.line));
     if (depth > 8) throw InputError(fmt::format("{}: base: more than 8 levels of base files (a cycle?)", path));
     const std::string base_path = (std::filesystem::path(path).parent_path() / *rel).string();
     if (!std::filesystem::exists(base_path))
         throw InputError(fmt::format("{}:{}: base: no such file '{}'", path, b->source().begin.line, base_path));
-    toml::table merged = parseWithBase(base_path, depth + 1);
+    toml::table merged = parseWithBase(base_path, depth + 1, origins);
     t.erase("base");
+    origins.record(t, "", path);
     mergeInto(merged, t);
     return merged;
 }
@@ -243,8 +248,10 @@ void readTimeStep(Section s, WorldDef& w)
 ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides,
                          std::string* resolved_toml)
 {
-    toml::table root = parseWithBase(path, 0);
-    for (const std::string& kv : overrides) applyOverride(root, path, kv);
+    auto origins = std::make_shared<Origins>();
+    origins->file = path;
+    toml::table root = parseWithBase(path, 0, *origins);
+    for (const std::string& kv : overrides) applyOverride(root, path, kv, *origins);
     if (resolved_toml) {
         std::ostringstream out;
         out << root << "\n";
@@ -253,7 +260,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
 
     ScenarioDef sc;
     sc.file = path;
-    Section top(&root, "", std::make_shared<const std::string>(path), toml::source_region{});
+    Section top(&root, "", origins);
     sc.title = top.text("title", path);
     sc.seed = uint64_t(top.integer("seed", 1, 0, INT64_MAX));
     sc.world.gravity_m_s2 = Vec2(0, -top.quantity("gravity", Dim::acceleration, 9.81, 0, 1e4, "0 to 10000 m/s2"));

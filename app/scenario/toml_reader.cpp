@@ -17,26 +17,55 @@ std::string unitsFirst(Dim d)
 
 } // namespace
 
-Section::Section(const toml::table* table, std::string path, std::shared_ptr<const std::string> file,
-                 toml::source_region where)
-    : table_(table), path_(std::move(path)), file_(std::move(file)), region_(where)
+void Origins::record(const toml::table& t, const std::string& prefix, const std::string& from)
+{
+    for (const auto& [k, v] : t) {
+        const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+        where[key] = fmt::format("{}:{}", from, v.source().begin.line);
+        if (const toml::table* sub = v.as_table()) record(*sub, key, from);
+        if (const toml::array* a = v.as_array())
+            for (size_t i = 0; i < a->size(); ++i)
+                if (const toml::table* e = (*a)[i].as_table()) {
+                    where[fmt::format("{}[{}]", key, i)] = fmt::format("{}:{}", from, (*a)[i].source().begin.line);
+                    record(*e, fmt::format("{}[{}]", key, i), from);
+                }
+    }
+}
+
+void Origins::recordOverride(const std::string& key, const toml::node& value)
+{
+    // Drop what the files said under this key, then mark it and its children as --set.
+    for (auto it = where.lower_bound(key); it != where.end() && it->first.compare(0, key.size(), key) == 0;)
+        it = where.erase(it);
+    where[key] = file + " (--set)";
+    toml::table wrapper;
+    wrapper.insert("v", value);
+    Origins sub;
+    sub.record(wrapper, "", "");
+    for (const auto& [k, v] : sub.where)
+        if (k.size() > 1) where[key + k.substr(1)] = file + " (--set)";
+}
+
+Section::Section(const toml::table* table, std::string path, std::shared_ptr<const Origins> origins)
+    : table_(table), path_(std::move(path)), origins_(std::move(origins))
 {
 }
 
 std::string Section::fullKey(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
 
-std::string Section::where(const toml::node* n) const
+std::string Section::where(const std::string& full_key) const
 {
-    const toml::source_region& r = n ? n->source() : region_;
-    if (r.begin.line == 0) return fmt::format("{} (--set)", *file_);
-    // A key may come from a base file (`base = "..."`): name the file it is written in.
-    return fmt::format("{}:{}", r.path ? *r.path : *file_, r.begin.line);
+    // The key itself, else the nearest enclosing table that was written somewhere.
+    for (std::string k = full_key; !k.empty(); k = k.substr(0, k.find_last_of(".[") == std::string::npos ? 0 : k.find_last_of(".["))) {
+        const auto it = origins_->where.find(k);
+        if (it != origins_->where.end()) return it->second;
+    }
+    return origins_->file;
 }
 
 void Section::fail(const char* key, const std::string& message) const
 {
-    const toml::node* n = table_ ? table_->get(key) : nullptr;
-    throw InputError(fmt::format("{}: {}: {}", where(n), fullKey(key), message));
+    throw InputError(fmt::format("{}: {}: {}", where(fullKey(key)), fullKey(key), message));
 }
 
 const toml::node* Section::node(const char* key)
@@ -167,7 +196,7 @@ Section Section::section(const char* key)
 {
     const toml::node* n = node(key);
     if (n && !n->is_table()) fail(key, "expected a table");
-    return Section(n ? n->as_table() : nullptr, fullKey(key), file_, n ? n->source() : region_);
+    return Section(n ? n->as_table() : nullptr, fullKey(key), origins_);
 }
 
 std::vector<Section> Section::sections(const char* key)
@@ -178,7 +207,7 @@ std::vector<Section> Section::sections(const char* key)
     const toml::array* a = n->as_array();
     if (!a || !a->is_array_of_tables()) fail(key, fmt::format("expected an array of tables ([[{}]])", fullKey(key)));
     for (size_t k = 0; k < a->size(); ++k)
-        out.emplace_back((*a)[k].as_table(), fmt::format("{}[{}]", fullKey(key), k), file_, (*a)[k].source());
+        out.emplace_back((*a)[k].as_table(), fmt::format("{}[{}]", fullKey(key), k), origins_);
     return out;
 }
 
@@ -188,7 +217,7 @@ void Section::finish() const
     for (const auto& [k, v] : *table_) {
         const std::string name(k.str());
         if (asked_.count(name)) continue;
-        throw InputError(fmt::format("{}: {}: unknown key (known keys here: {})", where(&v), fullKey(name.c_str()),
+        throw InputError(fmt::format("{}: {}: unknown key (known keys here: {})", where(fullKey(name.c_str())), fullKey(name.c_str()),
                                      fmt::join(asked_, ", ")));
     }
 }

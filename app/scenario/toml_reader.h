@@ -1,6 +1,7 @@
 #pragma once
 // Reading a TOML scenario with a memory of which keys were asked for, so that unknown keys are
 // errors, and every error names the file, the line, the key and the allowed range.
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -13,10 +14,21 @@
 
 namespace oh {
 
+/// Where each key was written: "file:line", or "file (--set)". A scenario merges base files and
+/// overrides into one table, so the place is recorded per dotted key as they are read.
+struct Origins {
+    std::string file;                          ///< the scenario given on the command line
+    std::map<std::string, std::string> where;  ///< "particles.count" -> "base.toml:12"
+
+    /// Records every key of `t` (from `file`) under `prefix`, replacing earlier records.
+    void record(const toml::table& t, const std::string& prefix, const std::string& from);
+    /// Records `key` and everything under it as coming from --set.
+    void recordOverride(const std::string& key, const toml::node& value);
+};
+
 class Section {
 public:
-    Section(const toml::table* table, std::string path, std::shared_ptr<const std::string> file,
-            toml::source_region where);
+    Section(const toml::table* table, std::string path, std::shared_ptr<const Origins> origins);
 
     bool has(const char* key) const;
     /// A quantity with a unit, in SI. lo/hi are SI bounds, inclusive; `allowed` says them to a
@@ -45,13 +57,12 @@ public:
 
 private:
     const toml::node* node(const char* key);
-    std::string where(const toml::node* n) const;
+    std::string where(const std::string& full_key) const;
     std::string fullKey(const char* key) const;
 
     const toml::table* table_;
     std::string path_;
-    std::shared_ptr<const std::string> file_;
-    toml::source_region region_;
+    std::shared_ptr<const Origins> origins_;
     std::set<std::string> asked_;
 };
 

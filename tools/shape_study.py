@@ -1,0 +1,121 @@
+"""The shape study of the report: discs with and without the paper's rotation cap against
+polygons of 5, 6 and 8 sides and irregular ones (no cap), in the repose test and the static box.
+
+plan() lists the runs, analyse() turns their folders into the numbers of results.json's
+`shape_study`, figure() and section() draw and describe them."""
+import os
+import shutil
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import paper_analysis as pa  # noqa: E402
+
+DISC_MLIMS = (0.0, 0.5, 1.0, 2.5, 5.0)
+POLYGONS = {"polygon_5": ["particles.sides=5"], "polygon_6": ["particles.sides=6"], "polygon_8": ["particles.sides=8"]}
+
+
+def families():
+    """family -> (repose scenario, static scenario, extra --set)."""
+    out = {}
+    for m in DISC_MLIMS:
+        name = "disc" if m == 0 else f"disc_cap_{m:g}"
+        rolling = 'contact.rolling="none"' if m == 0 else 'contact.rolling="paper_reduced"'
+        out[name] = ("paper/repose.toml", "paper/static_box.toml", [rolling, f"contact.rolling_limit={m}"])
+    for name, sets in POLYGONS.items():
+        out[name] = ("shapes/repose_polygons.toml", "shapes/static_polygons.toml", sets)
+    out["polygon_irregular"] = ("shapes/irregular_polygons.toml", "shapes/static_polygons.toml",
+                                ['particles.polygon="irregular"', "particles.sides=7", "particles.elongation=1.4",
+                                 "particles.angularity=0.25"])
+    return out
+
+
+def plan(quick):
+    """Runs (name, scenario, --set). Quick: one seed and half the particles."""
+    seeds = [1] if quick else [1, 2]
+    repose_size = ['particles.count=600', 'container.width="180 mm"', 'container.height="300 mm"'] if quick else []
+    static_size = ["particles.count=600"] if quick else ["particles.count=1200"]
+    jobs = []
+    for fam, (rep, st, sets) in families().items():
+        for seed in seeds:
+            jobs.append((f"shape_repose_{fam}_s{seed}", rep, sets + repose_size + [f"seed={seed}"]))
+        jobs.append((f"shape_static_{fam}", st, sets + static_size + ['output.color_by="force"']))
+    return jobs
+
+
+def interpolate_mlim(curve, angle):
+    """M_lim at which the disc curve [(M_lim, angle)] reaches `angle`, piecewise linear; None
+    outside the curve's range (then the family is stiffer or looser than any capped disc run)."""
+    for (m0, a0), (m1, a1) in zip(curve, curve[1:]):
+        if min(a0, a1) <= angle <= max(a0, a1) and a1 != a0:
+            return m0 + (angle - a0) * (m1 - m0) / (a1 - a0)
+    return None
+
+
+def analyse(R, jobs, repose_for_k0):
+    fams = families()
+    out = {}
+    for fam in fams:
+        angles = [pa.summary(R(n))["results"]["surface_fit"]["angle_deg"] for (n, _, _) in jobs
+                  if n.startswith(f"shape_repose_{fam}_s")]
+        m, se = pa.mean_se(angles)
+        st_run = R(f"shape_static_{fam}")
+        st = pa.static_analysis(st_run, 30.0, 34.0, repose_for_k0, 0.4)
+        out[fam] = {"repose_angle_deg": m, "repose_angle_se_deg": se, "angles_deg": angles,
+                    "janssen_ratio_bottom": st["ratio_bottom"], "janssen_ratio_side": st["ratio_side"],
+                    "particle_steps_per_s": pa.summary(st_run)["timings"]["particle_steps_per_s"],
+                    "force_balance": st["force_balance"]}
+    curve = [(m, out["disc" if m == 0 else f"disc_cap_{m:g}"]["repose_angle_deg"]) for m in DISC_MLIMS]
+    disc_speed = out["disc"]["particle_steps_per_s"]
+    for fam in out:
+        if fam.startswith("polygon"):
+            out[fam]["equivalent_mlim"] = interpolate_mlim(curve, out[fam]["repose_angle_deg"])
+            out[fam]["speed_ratio_to_disc"] = out[fam]["particle_steps_per_s"] / disc_speed
+    return out
+
+
+def figure(out_dir, study):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ms = list(DISC_MLIMS)
+    fams = ["disc" if m == 0 else f"disc_cap_{m:g}" for m in ms]
+    ax.errorbar(ms, [study[f]["repose_angle_deg"] for f in fams], yerr=[study[f]["repose_angle_se_deg"] or 0 for f in fams],
+                fmt="o-", color="k", label="discs with the paper's cap")
+    for k, fam in enumerate(f for f in study if f.startswith("polygon")):
+        m, se = study[fam]["repose_angle_deg"], study[fam]["repose_angle_se_deg"] or 0
+        ax.axhspan(m - se, m + se, color=f"C{k}", alpha=0.3)
+        ax.axhline(m, color=f"C{k}", label=f"{fam} (no cap)")
+    ax.set_xlabel("M_lim (m g r)")
+    ax.set_ylabel("repose angle (deg)")
+    ax.set_title("repose angle: capped discs against polygons (bands: mean +- SE)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig_shapes_repose_vs_mlim.png"), dpi=110)
+    plt.close(fig)
+    for fam in ("polygon_6", "polygon_irregular"):
+        for kind in ("repose", "static"):
+            src = os.path.join(out_dir, "runs", f"shape_{kind}_{fam}" + ("_s1" if kind == "repose" else ""), "final.png")
+            if os.path.exists(src):
+                shutil.copyfile(src, os.path.join(out_dir, f"fig_shapes_{kind}_{fam}.png"))
+
+
+def section(study, fmt):
+    L = ["## 4. Shape study: polygons against capped discs\n",
+         "The repose test and the static box with each particle family; polygons have the area of the disc they "
+         "replace (same size distribution) and no rotation cap. The equivalent M_lim is where the capped-disc "
+         "curve reaches the polygon family's repose angle (none: outside the curve). Speed: particle-steps/s over "
+         "the whole static run, one core.\n",
+         "| family | repose angle (deg) | DEM/Janssen bottom | equivalent M_lim (m g r) | particle-steps/s | speed / disc |",
+         "| --- | --- | --- | --- | --- | --- |"]
+    for fam, d in study.items():
+        eq = d.get("equivalent_mlim")
+        L.append(f"| {fam} | {fmt(d['repose_angle_deg'])} +- {fmt(d['repose_angle_se_deg'])} | {fmt(d['janssen_ratio_bottom'], 2)} | "
+                 f"{'-' if not fam.startswith('polygon') else ('outside the disc curve' if eq is None else fmt(eq, 2))} | "
+                 f"{d['particle_steps_per_s']:.3g} | {fmt(d.get('speed_ratio_to_disc', 1.0), 2)} |")
+    L.append("\n![shapes](fig_shapes_repose_vs_mlim.png)\n")
+    L.append("Hexagons and irregular polygons after discharge and settled in the box:\n")
+    L.append("![hex repose](fig_shapes_repose_polygon_6.png) ![irregular repose](fig_shapes_repose_polygon_irregular.png)\n")
+    L.append("![hex static](fig_shapes_static_polygon_6.png) ![irregular static](fig_shapes_static_polygon_irregular.png)\n")
+    return L
