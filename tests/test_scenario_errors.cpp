@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <unistd.h>
@@ -109,4 +110,14 @@ TEST_CASE("the shipped scenario files load")
         INFO(f);
         CHECK_NOTHROW(loadScenario(std::string(OREHOLD_SOURCE_DIR) + f, {}));
     }
+}
+
+TEST_CASE("a bad key in a base file is named at its line in that file")
+{
+    const std::string base = writeTemp("[particles]\ncount = 50\n[contact]\nrolling_limit = -1\n");
+    const std::string derived = writeTemp("base = \"" + std::filesystem::path(base).filename().string() + "\"\ntitle = \"d\"\n");
+    const std::string msg = errorOf(derived);
+    CHECK(msg.rfind(base + ":4: contact.rolling_limit", 0) == 0);
+    std::remove(base.c_str());
+    std::remove(derived.c_str());
 }

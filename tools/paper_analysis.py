@@ -29,6 +29,7 @@ def particles(run):
 
 
 def mean_se(values):
+    values = [v for v in values if v is not None and math.isfinite(v)]
     n = len(values)
     if n == 0:
         return float("nan"), float("nan")

@@ -18,6 +18,16 @@ def moving_average(values, n=3):
     return out
 
 
+def finish(fig, axes, path, legend_size=8):
+    """Legends and grids on every panel, then save and close."""
+    for ax in axes:
+        ax.legend(fontsize=legend_size)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def copy_picture(run, dst):
     src = os.path.join(run, "final.png")
     if os.path.exists(src):
@@ -34,12 +44,8 @@ def fig5(out, sweeps, paper):
         ax.axhspan(*paper["repose_range"], color="0.9", label="paper: 25-35 deg")
         ax.set_title(reading)
         ax.set_xlabel("inter-particle friction angle (deg)")
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
     axes[0].set_ylabel("repose angle (deg)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig5_repose_vs_friction.png"), dpi=110)
-    plt.close(fig)
+    finish(fig, axes, os.path.join(out, "fig5_repose_vs_friction.png"))
 
 
 def fig7(out, statics):
@@ -68,12 +74,7 @@ def fig7(out, statics):
         row[1].set_xlabel("side-wall pressure (kPa)")
         row[1].set_ylabel("depth below the surface (mm)")
         row[1].set_title(f"side walls, filled: {fill}")
-        for ax in row:
-            ax.legend(fontsize=7)
-            ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig7_pressure_profiles.png"), dpi=110)
-    plt.close(fig)
+    finish(fig, axes.flatten(), os.path.join(out, "fig7_pressure_profiles.png"), legend_size=7)
 
 
 def fig8(out, statics):
@@ -109,15 +110,11 @@ def fig9(out, tilts):
         for ax, title in zip(axes, ("low (left) wall", "high (right) wall", "bottom")):
             ax.set_title(f"pressure increment, {title}")
             ax.axvline(0, color="k", lw=0.5) if title != "bottom" else ax.axhline(0, color="k", lw=0.5)
-            ax.legend(fontsize=8)
-            ax.grid(alpha=0.3)
         axes[0].set_xlabel("kPa"), axes[1].set_xlabel("kPa"), axes[2].set_ylabel("kPa")
         axes[0].set_ylabel("height above the bottom (mm)")
         axes[2].set_xlabel("x along the bottom (mm)")
         fig.suptitle(f"tilted by rotating the {method}")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, f"fig9_tilt_increments_{method}.png"), dpi=110)
-        plt.close(fig)
+        finish(fig, axes, os.path.join(out, f"fig9_tilt_increments_{method}.png"))
 
 
 def fig_k(out, statics):
@@ -132,12 +129,7 @@ def fig_k(out, statics):
     axes[1].set_xlabel("mobilised wall friction |tau| / (tan phi_w sigma_y)")
     axes[0].set_ylabel("depth below the surface (mm)")
     axes[0].invert_yaxis()  # shared: both panels
-    for ax in axes:
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig_k_and_friction.png"), dpi=110)
-    plt.close(fig)
+    finish(fig, axes, os.path.join(out, "fig_k_and_friction.png"))
 
 
 def write_figures(out, R, main_stats, sweeps, statics, tilts, paper):
@@ -159,7 +151,7 @@ def fmt(x, d=1):
 def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings, default_reading, extra=()):
     L = []
     L.append("# orehold against Yoshikawa, Maeda & Etoh (2007)\n")
-    L.append(f"Mode: **{results['mode']}**; all runs took {results['wall_seconds'] / 60:.1f} min. "
+    L.append(f"Mode: **{results['mode']}**; this invocation took {results['wall_seconds'] / 60:.1f} min (runs it reused not counted). "
              "Every number below is measured in the runs under `runs/`; nothing is copied from the paper "
              "except the column headed 'paper'.\n")
     L.append("## Summary table\n")
@@ -182,7 +174,8 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
     L.append("")
 
     L.append("## 1. Repose angle by discharge (Figs. 3-5)\n")
-    L.append("About 1200 discs of 9 radii 3.0-5.0 mm are poured in 3 layers into a 250 mm wide box; its right "
+    L.append(f"{results['repose_setup']['particles']} discs of 9 radii 3.0-5.0 mm are poured in 3 layers into a "
+             f"{results['repose_setup']['width_mm']:.0f} mm wide box; its right "
              "wall is removed; particles leaving over the floor's edge are taken out; when motion stops the "
              "angle is the slope of a line fitted to the tops of the columns (one largest diameter wide) of what "
              "remains, leaving out 15 % of the heap's width at the crest and at the toe. Each seed is one run; "
@@ -211,7 +204,7 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
     L.append(f"\nClosest to the paper's two values: **{best}**.\n")
 
     L.append("## 2. Static pressure in the 400 x 450 mm box (Figs. 6-8)\n")
-    L.append("About 2800 discs, M_lim = 2.5 m g r (the 35-deg repose case), settled. Janssen's curves use the bulk "
+    L.append(f"{results['static_setup']['particles']} discs, M_lim = 2.5 m g r (the 35-deg repose case), settled. Janssen's curves use the bulk "
              "unit weight measured in the run (particle mass / area below the measured surface), C1 = 2 tan(phi_w)/B, "
              "K0 = 1 - sin(phi_i) with phi_i = 34 deg and with phi_i = the measured repose angle; the third line is "
              "the classification-rule linear pressure rho g (1 - sin psi)(h - z), psi = the measured repose angle. "

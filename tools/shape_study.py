@@ -3,6 +3,7 @@ polygons of 5, 6 and 8 sides and irregular ones (no cap), in the repose test and
 
 plan() lists the runs, analyse() turns their folders into the numbers of results.json's
 `shape_study`, figure() and section() draw and describe them."""
+import math
 import os
 import shutil
 
@@ -12,6 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import paper_analysis as pa  # noqa: E402
+from paper_figures import finish  # noqa: E402
 
 DISC_MLIMS = (0.0, 0.5, 1.0, 2.5, 5.0)
 POLYGONS = {"polygon_5": ["particles.sides=5"], "polygon_6": ["particles.sides=6"], "polygon_8": ["particles.sides=8"]}
@@ -33,10 +35,12 @@ def families():
 
 
 def plan(quick):
-    """Runs (name, scenario, --set). Quick: one seed and half the particles."""
+    """Runs (name, scenario, --set), all families at one size: polygons cost about ten times a
+    disc per step, so the study uses smaller heaps and boxes than the paper runs."""
     seeds = [1] if quick else [1, 2]
-    repose_size = ['particles.count=600', 'container.width="180 mm"', 'container.height="300 mm"'] if quick else []
-    static_size = ["particles.count=600"] if quick else ["particles.count=1200"]
+    n_repose, width, n_static = (200, "110 mm", 300) if quick else (600, "180 mm", 600)
+    repose_size = [f"particles.count={n_repose}", f'container.width="{width}"', 'container.height="300 mm"']
+    static_size = [f"particles.count={n_static}"]
     jobs = []
     for fam, (rep, st, sets) in families().items():
         for seed in seeds:
@@ -76,24 +80,24 @@ def analyse(R, jobs, repose_for_k0):
     return out
 
 
+def _finite(x):
+    return x if x is not None and math.isfinite(x) else 0.0
+
+
 def figure(out_dir, study):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ms = list(DISC_MLIMS)
     fams = ["disc" if m == 0 else f"disc_cap_{m:g}" for m in ms]
-    ax.errorbar(ms, [study[f]["repose_angle_deg"] for f in fams], yerr=[study[f]["repose_angle_se_deg"] or 0 for f in fams],
+    ax.errorbar(ms, [study[f]["repose_angle_deg"] for f in fams], yerr=[_finite(study[f]["repose_angle_se_deg"]) for f in fams],
                 fmt="o-", color="k", label="discs with the paper's cap")
     for k, fam in enumerate(f for f in study if f.startswith("polygon")):
-        m, se = study[fam]["repose_angle_deg"], study[fam]["repose_angle_se_deg"] or 0
+        m, se = study[fam]["repose_angle_deg"], _finite(study[fam]["repose_angle_se_deg"])
         ax.axhspan(m - se, m + se, color=f"C{k}", alpha=0.3)
         ax.axhline(m, color=f"C{k}", label=f"{fam} (no cap)")
     ax.set_xlabel("M_lim (m g r)")
     ax.set_ylabel("repose angle (deg)")
     ax.set_title("repose angle: capped discs against polygons (bands: mean +- SE)")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "fig_shapes_repose_vs_mlim.png"), dpi=110)
-    plt.close(fig)
+    finish(fig, [ax], os.path.join(out_dir, "fig_shapes_repose_vs_mlim.png"))
     for fam in ("polygon_6", "polygon_irregular"):
         for kind in ("repose", "static"):
             src = os.path.join(out_dir, "runs", f"shape_{kind}_{fam}" + ("_s1" if kind == "repose" else ""), "final.png")

@@ -48,7 +48,12 @@ SurfaceFit fitSurface(const World& w, double column_m, double trim)
     const double m = double(pts.size());
     fit.columns = int(pts.size());
     fit.x0_m = a, fit.x1_m = b;
-    if (pts.size() < 3) return fit;
+    // Fewer than 3 columns: the heap has run out (plain discs flow away almost entirely); what
+    // is left lies flat on the floor.
+    if (pts.size() < 3) {
+        fit.angle_deg = 0.0;
+        return fit;
+    }
     const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
     const double icpt = (sy - slope * sx) / m;
     double ss = 0;

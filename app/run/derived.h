@@ -20,7 +20,7 @@ double surfaceHeight(const World& w, double x0, double x1, double column_m);
 /// A line fitted to the free surface of a heap: the top of each column (one largest diameter
 /// wide) between the first and last column holding particles, leaving out `trim` of that extent
 /// at each end (the crest at the wall and the toe). Least squares; the angle's standard error
-/// follows from the slope's.
+/// follows from the slope's. With fewer than 3 columns left the angle is 0 (a run-out heap).
 struct SurfaceFit {
     double angle_deg = NAN;     ///< > 0: the surface falls towards +x
     double angle_se_deg = NAN;  ///< standard error of the fitted angle
