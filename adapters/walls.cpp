@@ -52,14 +52,4 @@ std::vector<WallDef> boxWalls(double w, double h, bool with_top)
     return walls;
 }
 
-void tiltWalls(std::vector<WallDef>& walls, const Vec2& pivot, const std::vector<double>& time_s,
-               const std::vector<double>& angle_rad)
-{
-    for (WallDef& w : walls) {
-        w.motion.pivot = pivot;
-        w.motion.schedule_time_s = time_s;
-        w.motion.schedule_angle_rad = angle_rad;
-    }
-}
-
 } // namespace oh

@@ -41,8 +41,4 @@ WallState wallStateAt(const WallDef& wall, double t_s);
 /// Four walls named bottom, left, right, top of a box [0, width] x [0, height] (m).
 std::vector<WallDef> boxWalls(double width_m, double height_m, bool with_top);
 
-/// Adds the same rotation schedule about `pivot` to every wall: a rigid tilt of the container.
-void tiltWalls(std::vector<WallDef>& walls, const Vec2& pivot, const std::vector<double>& time_s,
-               const std::vector<double>& angle_rad);
-
 } // namespace oh

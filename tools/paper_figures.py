@@ -151,7 +151,7 @@ def fmt(x, d=1):
 def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings, default_reading, extra=()):
     L = []
     L.append("# orehold against Yoshikawa, Maeda & Etoh (2007)\n")
-    L.append(f"Mode: **{results['mode']}**; this invocation took {results['wall_seconds'] / 60:.1f} min (runs it reused not counted). "
+    L.append(f"Mode: **{results['mode']}**; the runs took {results['wall_seconds'] / 60:.1f} min on this machine. "
              "Every number below is measured in the runs under `runs/`; nothing is copied from the paper "
              "except the column headed 'paper'.\n")
     L.append("## Summary table\n")
@@ -230,8 +230,13 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
              "run of the same procedure with a 0-deg tilt, so both are measured at the same time after settling. "
              "The left wall is the low wall.")
     if "gravity" in tilts:
-        L.append(" The same tilts by rotating gravity instead (walls fixed) are shown too; the two agree where the "
-                 "tilt is slow enough for inertia to be negligible.")
+        for deg, g in sorted(tilts["gravity"].items()):
+            w = tilts["walls"].get(deg)
+            if w:
+                L.append(f" Tilted {deg} deg by rotating gravity instead (walls fixed), the mean increments are "
+                         f"{g['low_wall_mean']:.2f} / {g['high_wall_mean']:.2f} / {g['bottom_mean']:.2f} kPa (low wall / "
+                         f"high wall / bottom) against {w['low_wall_mean']:.2f} / {w['high_wall_mean']:.2f} / "
+                         f"{w['bottom_mean']:.2f} kPa with the walls rotating.")
     L.append("\n")
     L.append("| tilt | method | low wall mean (kPa) | high wall mean | bottom mean |")
     L.append("| --- | --- | --- | --- | --- |")

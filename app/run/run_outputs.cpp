@@ -24,6 +24,8 @@ void Runner::writeFrame()
         std::filesystem::create_directories(inDir(opt_.out_dir, "frames"));
         writeFileAtomically(inDir(opt_.out_dir, "frames/" + stem + "_particles.vtp"), particlesVtp(w));
         writeFileAtomically(inDir(opt_.out_dir, "frames/" + stem + "_contacts.vtp"), contactsVtp(w));
+        if (!w.particles().shapes.empty())
+            writeFileAtomically(inDir(opt_.out_dir, "frames/" + stem + "_polygons.vtp"), polygonsVtp(w));
         frame_files_.emplace_back(w.time(), "frames/" + stem + "_particles.vtp");
         writeFileAtomically(inDir(opt_.out_dir, "particles.pvd"), pvdCollection(frame_files_));
     }
@@ -48,6 +50,7 @@ void Runner::writeResults() const
         writeFileAtomically(inDir(dir, "final_particles.vtp"), particlesVtp(w));
         writeFileAtomically(inDir(dir, "final_contacts.vtp"), contactsVtp(w));
         writeFileAtomically(inDir(dir, "final_walls.vtp"), wallsVtp(w));
+        if (!w.particles().shapes.empty()) writeFileAtomically(inDir(dir, "final_polygons.vtp"), polygonsVtp(w));
         auto frames = frame_files_;
         frames.emplace_back(w.time(), "final_particles.vtp");
         writeFileAtomically(inDir(dir, "particles.pvd"), pvdCollection(frames));
