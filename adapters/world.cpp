@@ -304,11 +304,12 @@ void World::contactForces()
     // point, the resultant stored for sensors and output. i < 0: a wall moving with wall_state.
     auto applyManifold = [&](Contact& c, const ManifoldContact& m, int i, const WallState* wall, int j,
                              double k_n, double mu) {
+        // Springs follow their feature; a disc contact (one point, feature 0) keeps its own.
         double xi[2] = {0.0, 0.0};
         for (int k = 0; k < m.count; ++k)
             for (int q = 0; q < c.points; ++q)
                 if (c.feature[q] == m.feature[k]) xi[k] = c.xi[q];
-        const double share = 1.0 / m.count;
+        const double share = m.count == 1 ? 1.0 : 0.5;
         c.f_n = c.f_t = 0.0;
         c.sliding = false;
         Vec2 centre = Vec2::Zero();
@@ -325,56 +326,75 @@ void World::contactForces()
             c.f_n += r.f_n;
             c.f_t += r.f_t;
             c.sliding |= r.sliding;
-            centre += r.f_n * pt;
+            if (m.count > 1) centre += r.f_n * pt;
             c.xi[k] = xi[k];
             c.feature[k] = m.feature[k];
         }
         c.points = uint8_t(m.count);
         c.normal = m.normal;
-        c.point = c.f_n > 0 ? Vec2(centre / c.f_n) : m.point[0];
+        c.point = m.count > 1 && c.f_n > 0 ? Vec2(centre / c.f_n) : m.point[0];
         c.touching = true;
         ++p_.contact_count[j];
         if (!wall) ++p_.contact_count[i];
     };
 
+    // The disc case of applyManifold: one point, its spring kept as is.
+    auto applyPoint = [&](Contact& c, const ContactPoint& g, int i, const WallState* wall, int j, double k_n, double mu) {
+        const Vec2 v_other = wall ? wall->velocityAt(g.point) : Vec2(p_.vel[i] + crossZ(p_.omega[i], g.point - p_.pos[i]));
+        const PointResult r = pointForce(c, c.xi[0], g.normal, g.overlap, g.point, j, v_other, k_n, mu, 1.0);
+        p_.force[j] += r.force;
+        p_.torque[j] += cross(g.point - p_.pos[j], r.force);
+        if (!wall) {
+            p_.force[i] -= r.force;
+            p_.torque[i] -= cross(g.point - p_.pos[i], r.force);
+            ++p_.contact_count[i];
+        }
+        ++p_.contact_count[j];
+        c.f_n = r.f_n, c.f_t = r.f_t, c.sliding = r.sliding;
+        c.normal = g.normal, c.point = g.point;
+        c.touching = true;
+        c.points = 1;
+    };
+
     for (Contact& c : contacts_.particle) {
         const int i = c.i, j = c.j;
         const double r_min = std::min(p_.radius[i], p_.radius[j]);
-        ManifoldContact m;
         if (p_.isDisc(i) && p_.isDisc(j)) {
             ContactPoint g;
             if (!discDiscContact(p_.pos[i], p_.radius[i], p_.pos[j], p_.radius[j], g)) { apart(c); continue; }
-            m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
-        } else {
-            m = particleManifold(p_, i, j, *polygons_);
-            if (m.count == 0) { apart(c); continue; }
+            if (g.overlap > max_overlap_fraction_ * r_min) overlapBlowUp(i, g.overlap, r_min, fmt::format("particle {}", j).c_str());
+            applyPoint(c, g, i, nullptr, j, law_.k_n_pp, law_.mu_pp);
+            if (contact_rolling) {
+                const double m_roll = rollingTorque(c, j, p_.omega[i], law_.k_n_pp, c.f_n, r_min * std::max(p_.radius[i], p_.radius[j]) / (p_.radius[i] + p_.radius[j]));
+                p_.torque[j] += m_roll;
+                p_.torque[i] -= m_roll;
+            }
+            continue;
         }
+        const ManifoldContact m = particleManifold(p_, i, j, *polygons_);
+        if (m.count == 0) { apart(c); continue; }
         for (int k = 0; k < m.count; ++k)
             if (m.overlap[k] > max_overlap_fraction_ * r_min) overlapBlowUp(i, m.overlap[k], r_min, fmt::format("particle {}", j).c_str());
         applyManifold(c, m, i, nullptr, j, law_.k_n_pp, law_.mu_pp);
-        if (p_.isDisc(i) && p_.isDisc(j)) {
-            const double m_roll = rollingTorque(c, j, p_.omega[i], law_.k_n_pp, c.f_n, r_min * std::max(p_.radius[i], p_.radius[j]) / (p_.radius[i] + p_.radius[j]));
-            p_.torque[j] += m_roll;
-            p_.torque[i] -= m_roll;
-        }
     }
     for (Contact& c : contacts_.wall) {
         const WallState& w = wall_state_[c.j];
         const int i = c.i;
-        ManifoldContact m;
         if (p_.isDisc(i)) {
             ContactPoint g;
             if (!segmentDiscContact(w.a, w.b, p_.pos[i], p_.radius[i], g)) { apart(c); continue; }
-            m.count = 1, m.normal = g.normal, m.overlap[0] = g.overlap, m.point[0] = g.point, m.feature[0] = 0;
-        } else {
-            m = segmentPolygonManifold(w.a, w.b, p_, i, *polygons_);
-            if (m.count == 0) { apart(c); continue; }
+            if (g.overlap > max_overlap_fraction_ * p_.radius[i])
+                overlapBlowUp(i, g.overlap, p_.radius[i], fmt::format("wall '{}'", walls_[c.j].name).c_str());
+            applyPoint(c, g, -1, &w, i, law_.k_n_pw, law_.mu_pw);
+            if (contact_rolling) p_.torque[i] += rollingTorque(c, i, w.omega, law_.k_n_pw, c.f_n, p_.radius[i]);
+            continue;
         }
+        const ManifoldContact m = segmentPolygonManifold(w.a, w.b, p_, i, *polygons_);
+        if (m.count == 0) { apart(c); continue; }
         for (int k = 0; k < m.count; ++k)
             if (m.overlap[k] > max_overlap_fraction_ * p_.radius[i])
                 overlapBlowUp(i, m.overlap[k], p_.radius[i], fmt::format("wall '{}'", walls_[c.j].name).c_str());
         applyManifold(c, m, -1, &w, i, law_.k_n_pw, law_.mu_pw);
-        if (p_.isDisc(i)) p_.torque[i] += rollingTorque(c, i, w.omega, law_.k_n_pw, c.f_n, p_.radius[i]);
     }
 }
 

@@ -11,23 +11,23 @@ using namespace oh;
 TEST_CASE("Hertz line stiffness: K_n = (pi/4) E*, a rigid wall adds no term")
 {
     const double e = 10e6, nu = 0.3;
-    CHECK(effectiveModulus(e, nu, e, nu) == doctest::Approx(e / (2 * (1 - nu * nu))).epsilon(1e-14));
-    CHECK(effectiveModulus(e, nu, INFINITY, nu) == doctest::Approx(e / (1 - nu * nu)).epsilon(1e-14));
-    CHECK(hertzLineStiffness(1.0) == doctest::Approx(M_PI / 4).epsilon(1e-15));
+    CHECK(effectiveModulus(e, nu, e, nu) == doctest::Approx(e / (2 * (1 - nu * nu))).epsilon(1e-14).scale(0));
+    CHECK(effectiveModulus(e, nu, INFINITY, nu) == doctest::Approx(e / (1 - nu * nu)).epsilon(1e-14).scale(0));
+    CHECK(hertzLineStiffness(1.0) == doctest::Approx(M_PI / 4).epsilon(1e-15).scale(0));
 }
 
 TEST_CASE("clamped restitution: exp(-2) at critical damping, 1 undamped, monotone, invertible")
 {
-    CHECK(clampedRestitution(0.0) == doctest::Approx(1.0).epsilon(1e-14));
-    CHECK(clampedRestitution(1.0) == doctest::Approx(std::exp(-2.0)).epsilon(1e-12));
+    CHECK(clampedRestitution(0.0) == doctest::Approx(1.0).epsilon(1e-14).scale(0));
+    CHECK(clampedRestitution(1.0) == doctest::Approx(std::exp(-2.0)).epsilon(1e-12).scale(0));
     // Continuity across the critical point from both regimes.
-    CHECK(clampedRestitution(1.0 - 1e-6) == doctest::Approx(std::exp(-2.0)).epsilon(1e-5));
-    CHECK(clampedRestitution(1.0 + 1e-6) == doctest::Approx(std::exp(-2.0)).epsilon(1e-5));
+    CHECK(clampedRestitution(1.0 - 1e-6) == doctest::Approx(std::exp(-2.0)).epsilon(1e-5).scale(0));
+    CHECK(clampedRestitution(1.0 + 1e-6) == doctest::Approx(std::exp(-2.0)).epsilon(1e-5).scale(0));
     double prev = 1.0;
     for (double z = 0.05; z < 20.0; z *= 1.3) {
         const double e = clampedRestitution(z);
         CHECK(e < prev);
-        CHECK(dampingRatioForRestitution(e) == doctest::Approx(z).epsilon(1e-9));
+        CHECK(dampingRatioForRestitution(e) == doctest::Approx(z).epsilon(1e-9).scale(0));
         prev = e;
     }
 }
@@ -47,10 +47,10 @@ TEST_CASE("tangential slider: sticks under the limit, both slip resets sit on th
         TangentialResult s{};
         for (int k = 0; k < 100; ++k) s = tangentialForce(p, 10.0, 1.0, 1e-3, xi);
         CHECK(s.sliding);
-        CHECK(s.force == doctest::Approx(-5.0).epsilon(1e-14));
+        CHECK(s.force == doctest::Approx(-5.0).epsilon(1e-14).scale(0));
         const double spring = -p.k_t * xi;
-        if (reset == SlipReset::spring) CHECK(spring == doctest::Approx(-5.0).epsilon(1e-12));
-        else CHECK(spring - p.c_t * 1.0 == doctest::Approx(-5.0).epsilon(1e-12));
+        if (reset == SlipReset::spring) CHECK(spring == doctest::Approx(-5.0).epsilon(1e-12).scale(0));
+        else CHECK(spring - p.c_t * 1.0 == doctest::Approx(-5.0).epsilon(1e-12).scale(0));
     }
 }
 
@@ -94,5 +94,5 @@ TEST_CASE("registry: unknown names and out-of-range values name the key and the 
     d = {};
     d.damping = "restitution";
     d.restitution = std::exp(-2.0);
-    CHECK(resolveContactLaw(d, {}, {}).zeta_n == doctest::Approx(1.0).epsilon(1e-9));
+    CHECK(resolveContactLaw(d, {}, {}).zeta_n == doctest::Approx(1.0).epsilon(1e-9).scale(0));
 }

@@ -51,6 +51,6 @@ TEST_CASE("rotation locked on an incline: slides at g (sin - tan(phi_w) cos) wit
         const double a = (w.particles().vel[0].x() - v0) / (w.time() - t0);
         const double expect = 9.81 * (std::sin(deg(theta)) - std::tan(deg(30)) * std::cos(deg(theta)));
         INFO("theta = " << theta << ": a = " << a << ", expected " << expect);
-        CHECK(a == doctest::Approx(expect).epsilon(0.01));
+        CHECK(a == doctest::Approx(expect).epsilon(0.01).scale(0));
     }
 }

@@ -59,7 +59,7 @@ TEST_CASE("narrow box: bottom pressure below hydrostatic and saturating with dep
     INFO("bottom/weight: " << p200 / w200 << " (200), " << p400 / w400 << " (400)");
     CHECK(p400 < 0.7 * w400);
     CHECK(p400 < 1.4 * p200);
-    CHECK(r400["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3));
+    CHECK(r400["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
 }
 
 TEST_CASE("repose angle of a small heap rises with the rotation cap M_lim")

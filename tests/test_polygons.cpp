@@ -36,19 +36,19 @@ TEST_CASE("polygon mass properties are exact")
 {
     const double a = 0.01;
     const PolygonMass sq = polygonMass({Vec2(0, 0), Vec2(a, 0), Vec2(a, a), Vec2(0, a)});
-    CHECK(sq.area == doctest::Approx(a * a).epsilon(1e-14));
+    CHECK(sq.area == doctest::Approx(a * a).epsilon(1e-14).scale(0));
     CHECK((sq.centroid - Vec2(a / 2, a / 2)).norm() < 1e-16);
-    CHECK(sq.polar == doctest::Approx(a * a * a * a / 6).epsilon(1e-12));
+    CHECK(sq.polar == doctest::Approx(a * a * a * a / 6).epsilon(1e-12).scale(0));
     for (int n = 3; n <= 8; ++n) {
         const PolygonShape s = regularPolygon(n, 4e-3, 0.3);
         const PolygonMass m = polygonMass(std::vector<Vec2>(s.v, s.v + s.count));
-        CHECK(m.area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12));
+        CHECK(m.area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12).scale(0));
         CHECK(m.centroid.norm() < 1e-15);
     }
     Rng rng(5);
     const PolygonShape irr = irregularPolygon(rng, 7, 4e-3, 1.5, 0.3);
     CHECK(irr.count >= 3);
-    CHECK(polygonMass(std::vector<Vec2>(irr.v, irr.v + irr.count)).area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12));
+    CHECK(polygonMass(std::vector<Vec2>(irr.v, irr.v + irr.count)).area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12).scale(0));
 }
 
 TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, no rotation drift")
@@ -84,7 +84,7 @@ TEST_CASE("a square on an incline sticks below tan(theta) = mu and slides above 
     slide.advanceTo(0.25);
     const double a = (slide.particles().vel[0].x() - v0) / (slide.time() - t0);
     const double expect = 9.81 * (std::sin(deg(40)) - std::tan(deg(30)) * std::cos(deg(40)));
-    CHECK(a == doctest::Approx(expect).epsilon(0.01));
+    CHECK(a == doctest::Approx(expect).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("a tall rectangle tips over once its centre of mass passes the corner")

@@ -32,10 +32,10 @@ TEST_CASE("a free disc rolls down an incline at (2/3) g sin(theta) within 1 %")
     const double theta = std::asin(0.3);
     World w = discOnIncline(cap("none", 0.0), theta);
     const double a = accelerationDownSlope(w, 0.05, 0.3);
-    CHECK(a == doctest::Approx(2.0 / 3.0 * 9.81 * 0.3).epsilon(0.01));
+    CHECK(a == doctest::Approx(2.0 / 3.0 * 9.81 * 0.3).epsilon(0.01).scale(0));
     // Rolling without slip: v = omega r.
     const auto& p = w.particles();
-    CHECK(-p.omega[0] * p.radius[0] == doctest::Approx(p.vel[0].x()).epsilon(1e-3));
+    CHECK(-p.omega[0] * p.radius[0] == doctest::Approx(p.vel[0].x()).epsilon(1e-3).scale(0));
 }
 
 TEST_CASE("paper cap: the disc stays put for sin(theta) < alpha")
@@ -54,7 +54,7 @@ TEST_CASE("paper cap, reduced reading: rolls at (2/3) g (sin(theta) - alpha) wit
     const double alpha = 0.3, s = 0.5;
     World w = discOnIncline(cap("paper_reduced", alpha), std::asin(s));
     const double a = accelerationDownSlope(w, 0.05, 0.3);
-    CHECK(a == doctest::Approx(2.0 / 3.0 * 9.81 * (s - alpha)).epsilon(0.01));
+    CHECK(a == doctest::Approx(2.0 / 3.0 * 9.81 * (s - alpha)).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("paper cap, literal reading: alpha < sin(theta) < 3 alpha has no consistent motion")
@@ -85,8 +85,8 @@ TEST_CASE("a disc launched sliding on a flat floor ends up rolling at 2/3 of its
     w.particles().vel[0].x() = v0;
     w.advanceTo(0.5);
     const auto& p = w.particles();
-    CHECK(p.vel[0].x() == doctest::Approx(2.0 / 3.0 * v0).epsilon(0.01));
-    CHECK(-p.omega[0] * p.radius[0] == doctest::Approx(p.vel[0].x()).epsilon(1e-3));
+    CHECK(p.vel[0].x() == doctest::Approx(2.0 / 3.0 * v0).epsilon(0.01).scale(0));
+    CHECK(-p.omega[0] * p.radius[0] == doctest::Approx(p.vel[0].x()).epsilon(1e-3).scale(0));
 }
 
 TEST_CASE("Ai type A constant torque decelerates a rolling disc on a flat floor")
@@ -100,5 +100,5 @@ TEST_CASE("Ai type A constant torque decelerates a rolling disc on a flat floor"
     p.vel[0].x() = 0.3;
     p.omega[0] = -0.3 / p.radius[0];
     const double a = accelerationDownSlope(w, 0.1, 0.4);
-    CHECK(a == doctest::Approx(-2.0 / 3.0 * 0.05 * 9.81).epsilon(0.01));
+    CHECK(a == doctest::Approx(-2.0 / 3.0 * 0.05 * 9.81).epsilon(0.01).scale(0));
 }

@@ -52,7 +52,7 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
         CHECK_MESSAGE(fs::exists(dir / f), f);
     const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
     CHECK(s["results"]["particles"] == 200);
-    CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3));
+    CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
     CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));
     for (const auto& entry : fs::recursive_directory_iterator(dir))

@@ -40,10 +40,10 @@ TEST_CASE("head-on restitution matches the clamped closed form within 1 %")
     for (double zeta : {0.05, 0.2, 0.5, 1.0, 2.0}) {
         WorldDef def;
         def.contact.damping_ratio = zeta;
-        def.time_step_safety = 0.01;
+        def.time_step_safety = 0.002;  // the damper term is first order in dt
         const double e = measuredRestitution(def);
         INFO("zeta = " << zeta << ", e = " << e << ", closed form " << clampedRestitution(zeta));
-        CHECK(e == doctest::Approx(clampedRestitution(zeta)).epsilon(0.01));
+        CHECK(e == doctest::Approx(clampedRestitution(zeta)).epsilon(0.01).scale(0));
     }
 }
 
@@ -53,7 +53,7 @@ TEST_CASE("a scenario can ask for a restitution instead of a damping ratio")
     def.contact.damping = "restitution";
     def.contact.restitution = 0.6;
     def.time_step_safety = 0.01;
-    CHECK(measuredRestitution(def) == doctest::Approx(0.6).epsilon(0.01));
+    CHECK(measuredRestitution(def) == doctest::Approx(0.6).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("undamped collision conserves kinetic energy within 1e-6")
