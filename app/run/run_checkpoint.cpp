@@ -14,7 +14,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-ckpt-1";
+constexpr char kMagic[16] = "orehold-ckpt-2";
 
 std::string checkpointPath(const std::string& dir) { return (std::filesystem::path(dir) / "checkpoint.bin").string(); }
 

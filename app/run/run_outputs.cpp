@@ -78,7 +78,6 @@ void Runner::writeResults() const
     for (const WallState& s : w.wallStates())
         if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
     const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
-    const double steps = double(clock_.steps_run);
     const SurfaceFit fit = fitSurface(w, 2.0 * largestRadius(sc_.sizes), 0.15);
     nlohmann::json results = {
         {"particles", w.particles().size()},
@@ -101,7 +100,7 @@ void Runner::writeResults() const
         {"wall_seconds", clock_.wall_seconds},
         {"steps", clock_.steps_run},
         {"simulated_s", w.time()},
-        {"particle_steps_per_s", clock_.wall_seconds > 0 ? steps * double(w.particles().size()) / clock_.wall_seconds : 0.0},
+        {"particle_steps_per_s", clock_.wall_seconds > 0 ? clock_.particle_steps / clock_.wall_seconds : 0.0},
         {"settle_phases", clock_.settle_phases},
         {"settle_phases_not_settled", clock_.settle_failures},
         {"settle_time_s", clock_.settle_time_s},

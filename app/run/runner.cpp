@@ -93,6 +93,7 @@ void Runner::stepOnce()
     applyGravityTilt();
     world_->step();
     ++clock_.steps_run;
+    clock_.particle_steps += double(world_->particles().size());
     if (clock_.phase == Phase::measure) sensors_->observe(*world_);
     const double t = world_->time(), half = 0.5 * world_->timeStep();
     if (t >= clock_.next_series_s - half) {

@@ -33,6 +33,7 @@ struct RunClock {
     int64_t removed_particles = 0;  ///< taken out by the sink
     double wall_seconds = 0;        ///< spent so far, across resumes
     int64_t steps_run = 0;
+    double particle_steps = 0;      ///< sum over steps of the particles then in the world
 };
 
 struct RunOptions {
