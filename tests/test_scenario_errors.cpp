@@ -78,8 +78,7 @@ std::string errorOf(const std::string& path, const std::vector<std::string>& set
 
 TEST_CASE("a table of bad scenario files: each error names the file, the key and the allowed range")
 {
-    // The bad files start from the small tutorial box, so that only the bad key is wrong.
-    const std::string base = "[container]\nwidth = \"100 mm\"\nheight = \"200 mm\"\n[particles]\ncount = 50\n";
+    // Each file differs from the defaults (the paper's box) by its bad key alone.
     for (const BadCase& c : kBad) {
         const std::string path = writeTemp(c.toml);
         const std::string msg = errorOf(path);
@@ -89,7 +88,6 @@ TEST_CASE("a table of bad scenario files: each error names the file, the key and
         std::remove(path.c_str());
     }
     CHECK(sizeof kBad / sizeof kBad[0] >= 20);
-    (void)base;
 }
 
 TEST_CASE("--set overrides are checked like the file, and named as such")
