@@ -36,6 +36,7 @@ add_library(orehold_core STATIC
   adapters/wall_sensors.cpp
   adapters/walls.cpp
   adapters/world.cpp
+  adapters/world_contacts.cpp
   adapters/world_state.cpp
 )
 target_include_directories(orehold_core PUBLIC adapters)
