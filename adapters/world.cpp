@@ -4,9 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "contact_geometry.h"
 #include "contact_law/damping.h"
-#include "polygon_contact.h"
 #include "errors.h"
 
 namespace oh {
