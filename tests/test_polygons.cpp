@@ -101,40 +101,44 @@ TEST_CASE("a tall rectangle tips over once its centre of mass passes the corner"
     CHECK(std::abs(tips.particles().angle[0]) > 0.5);
 }
 
-TEST_CASE("two polygons colliding conserve linear and angular momentum to 1e-9 (damping off)")
+TEST_CASE("two polygons, or a polygon and a disc, colliding conserve momentum to 1e-9 (damping off)")
 {
-    WorldDef def;
-    def.gravity_m_s2 = Vec2::Zero();
-    def.contact.damping = "none";
-    def.contact.rolling = "none";
-    Particles p;
-    p.addPolygon(Vec2(0, 0), regularPolygon(5, 4e-3, 0.1), 3000);
-    p.addPolygon(Vec2(0.0095, 0.002), regularPolygon(6, 4e-3, 0.7), 3000);
-    p.vel[0] = Vec2(0.2, 0.01);
-    p.vel[1] = Vec2(-0.2, 0);
-    p.omega[0] = 3.0;
-    World w(def, std::move(p), {});
-    auto momentum = [&](Vec2& lin, double& ang) {
-        const Particles& q = w.particles();
-        lin.setZero();
-        ang = 0;
-        for (size_t i = 0; i < q.size(); ++i) {
-            lin += q.mass[i] * q.vel[i];
-            ang += cross(q.pos[i], q.mass[i] * q.vel[i]) + q.inertia[i] * q.omega[i];
+    for (bool with_disc : {false, true}) {
+        INFO("with a disc: " << with_disc);
+        WorldDef def;
+        def.gravity_m_s2 = Vec2::Zero();
+        def.contact.damping = "none";
+        def.contact.rolling = "none";
+        Particles p;
+        p.addPolygon(Vec2(0, 0), regularPolygon(5, 4e-3, 0.1), 3000);
+        if (with_disc) p.addDisc(Vec2(0.0095, 0.002), 4e-3, 3000);
+        else p.addPolygon(Vec2(0.0095, 0.002), regularPolygon(6, 4e-3, 0.7), 3000);
+        p.vel[0] = Vec2(0.2, 0.01);
+        p.vel[1] = Vec2(-0.2, 0);
+        p.omega[0] = 3.0;
+        World w(def, std::move(p), {});
+        auto momentum = [&](Vec2& lin, double& ang) {
+            const Particles& q = w.particles();
+            lin.setZero();
+            ang = 0;
+            for (size_t i = 0; i < q.size(); ++i) {
+                lin += q.mass[i] * q.vel[i];
+                ang += cross(q.pos[i], q.mass[i] * q.vel[i]) + q.inertia[i] * q.omega[i];
+            }
+        };
+        Vec2 l0, l1;
+        double a0, a1;
+        momentum(l0, a0);
+        bool touched = false;
+        while (w.time() < 0.05) {
+            w.step();
+            touched |= w.contacts().touchingCount() > 0;
         }
-    };
-    Vec2 l0, l1;
-    double a0, a1;
-    momentum(l0, a0);
-    bool touched = false;
-    while (w.time() < 0.05) {
-        w.step();
-        touched |= w.contacts().touchingCount() > 0;
+        momentum(l1, a1);
+        CHECK(touched);
+        CHECK((l1 - l0).norm() < 1e-9 * l0.norm());
+        CHECK(std::abs(a1 - a0) < 1e-9 * std::abs(a0));
     }
-    momentum(l1, a1);
-    CHECK(touched);
-    CHECK((l1 - l0).norm() < 1e-9 * l0.norm());
-    CHECK(std::abs(a1 - a0) < 1e-9 * std::abs(a0));
 }
 
 TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within 0.1 %")
