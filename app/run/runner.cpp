@@ -185,6 +185,7 @@ void Runner::applyEvents(double t0)
             end = std::max(end, t0 + e.at_s + e.duration_s);
         }
     }
+    gravity_tilt_ = tiltSchedule(sc_, t0, "gravity");  // once: applyGravityTilt runs every step
     const TiltSchedule tilt = tiltSchedule(sc_, t0, "walls");
     if (!tilt.time_s.empty())
         for (size_t w = 0; w < world_->walls().size(); ++w) {
@@ -199,10 +200,8 @@ void Runner::applyEvents(double t0)
 
 void Runner::applyGravityTilt()
 {
-    if (std::isnan(clock_.t0_s)) return;
-    const TiltSchedule tilt = tiltSchedule(sc_, clock_.t0_s, "gravity");
-    if (tilt.time_s.empty()) return;
-    const double a = -tilt.angleAt(world_->time() + world_->timeStep());
+    if (gravity_tilt_.time_s.empty()) return;
+    const double a = -gravity_tilt_.angleAt(world_->time() + world_->timeStep());
     const Vec2 g0 = sc_.world.gravity_m_s2;
     world_->setGravity(Vec2(std::cos(a) * g0.x() - std::sin(a) * g0.y(), std::sin(a) * g0.x() + std::cos(a) * g0.y()));
 }

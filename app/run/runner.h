@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "csv_writer.h"
+#include "run/tilt_schedule.h"
 #include "scenario/scenario.h"
 #include "wall_sensors.h"
 #include "world.h"
@@ -79,6 +80,7 @@ private:
     CsvTable series_;
     std::vector<std::pair<double, std::string>> frame_files_;
     RunClock clock_;
+    TiltSchedule gravity_tilt_;         ///< from the tilt events with method = gravity, once t0 is known
     double last_progress_wall_ = -1e9;
     double session_start_wall_ = 0;
     int64_t session_start_steps_ = 0;
