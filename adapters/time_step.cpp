@@ -36,6 +36,17 @@ TimeStepLimit criticalTimeStep(const ContactLaw& law, double m, double r, double
     return lim;
 }
 
+TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p)
+{
+    size_t lightest = 0;
+    double iota_min = INFINITY;
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (p.mass[i] < p.mass[lightest]) lightest = i;
+        iota_min = std::min(iota_min, p.inertia[i] / (p.mass[i] * p.radius[i] * p.radius[i]));
+    }
+    return criticalTimeStep(law, p.mass[lightest], p.radius[lightest], iota_min);
+}
+
 double chooseTimeStep(double requested_s, double safety, const TimeStepLimit& limit)
 {
     if (!(safety > 0.0 && safety <= 1.0))

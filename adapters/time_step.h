@@ -13,6 +13,7 @@
 #include <string>
 
 #include "contact_law/contact_law.h"
+#include "particles.h"
 
 namespace oh {
 
@@ -25,6 +26,9 @@ struct TimeStepLimit {
 
 /// Limits for the lightest particle: mass m_min (kg/m), radius r (m), inertia ratio iota = I/(m r^2).
 TimeStepLimit criticalTimeStep(const ContactLaw& law, double m_min, double r_of_m_min, double iota);
+
+/// Limits for a set of particles: the lightest one, with the smallest inertia ratio among them.
+TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p);
 
 /// requested_s > 0 is checked against the limit (InputError printing it when above);
 /// requested_s == 0 gives safety * critical.

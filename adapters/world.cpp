@@ -42,7 +42,7 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     for (size_t i = 0; i < p_.size(); ++i)
         if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
             throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
-    limit_ = lightestParticleLimit();
+    limit_ = criticalTimeStep(law_, p_);
     dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
     setRotationLimits(0);
     wall_proxy_.assign(walls_.size(), -1);
@@ -53,20 +53,9 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     rotationCap();
 }
 
-TimeStepLimit World::lightestParticleLimit() const
-{
-    size_t lightest = 0;
-    double iota_min = INFINITY;
-    for (size_t i = 0; i < p_.size(); ++i) {
-        if (p_.mass[i] < p_.mass[lightest]) lightest = i;
-        iota_min = std::min(iota_min, p_.inertia[i] / (p_.mass[i] * p_.radius[i] * p_.radius[i]));
-    }
-    return criticalTimeStep(law_, p_.mass[lightest], p_.radius[lightest], iota_min);
-}
-
 void World::checkTimeStep()
 {
-    limit_ = lightestParticleLimit();
+    limit_ = criticalTimeStep(law_, p_);
     if (dt_ > limit_.critical_s)
         throw InputError(fmt::format("time step {:.4g} s is unstable for the particles now in the "
                                      "world: the critical step is {:.4g} s", dt_, limit_.critical_s));

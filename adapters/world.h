@@ -85,7 +85,6 @@ private:
     void kick();
     void initContact(Contact& c, bool wall) const;
     void setRotationLimits(size_t first);
-    TimeStepLimit lightestParticleLimit() const;
     void checkTimeStep();
     /// Rebuilds the tree and pair lists from scratch, then lays the saved springs back on.
     void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history);

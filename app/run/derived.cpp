@@ -8,15 +8,27 @@
 
 namespace oh {
 
+namespace {
+
+/// The highest particle top in each of n columns of width `column` from x0 (-inf where empty).
+std::vector<double> columnTops(const Particles& p, double x0, double column, int n)
+{
+    std::vector<double> top(n, -INFINITY);
+    for (size_t i = 0; i < p.size(); ++i) {
+        const double x = p.pos[i].x() - x0;
+        if (x < 0 || x > n * column) continue;
+        const int k = std::min(n - 1, int(x / column));
+        top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
+    }
+    return top;
+}
+
+} // namespace
+
 double surfaceHeight(const World& w, double x0, double x1, double column_m)
 {
     const int n = std::max(1, int((x1 - x0) / column_m));
-    std::vector<double> top(n, -INFINITY);
-    const Particles& p = w.particles();
-    for (size_t i = 0; i < p.size(); ++i) {
-        const int k = int((p.pos[i].x() - x0) / (x1 - x0) * n);
-        if (k >= 0 && k < n) top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
-    }
+    const std::vector<double> top = columnTops(w.particles(), x0, (x1 - x0) / n, n);
     double sum = 0;
     int used = 0;
     for (double h : top)
@@ -30,11 +42,7 @@ SurfaceFit fitSurface(const World& w, double column_m, double trim)
     double lo = INFINITY, hi = -INFINITY;
     for (const Vec2& x : p.pos) lo = std::min(lo, x.x()), hi = std::max(hi, x.x());
     const int n = std::max(1, int(std::ceil((hi - lo) / column_m)));
-    std::vector<double> top(n, -INFINITY);
-    for (size_t i = 0; i < p.size(); ++i) {
-        const int k = std::min(n - 1, int((p.pos[i].x() - lo) / column_m));
-        top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
-    }
+    const std::vector<double> top = columnTops(p, lo, column_m, n);
     SurfaceFit fit;
     const double a = lo + trim * (hi - lo), b = hi - trim * (hi - lo);
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

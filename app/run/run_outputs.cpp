@@ -87,7 +87,7 @@ void Runner::writeResults() const
         {"surface_height_m", surface},
         {"bulk_density_kg_m3", w.totalMass() / ((x1 - x0) * surface * sc_.sensors.walls.thickness_m)},
         {"walls", walls},
-        {"force_balance", weight > 0 ? -(wall_force.dot(w.gravity().normalized()) * -1.0) / weight : 0.0},
+        {"force_balance", weight > 0 ? wall_force.dot(w.gravity().normalized()) / weight : 0.0},
         {"kinetic_energy_j_m", w.kineticEnergy()},
         {"surface_fit", {{"angle_deg", fit.angle_deg}, {"angle_se_deg", fit.angle_se_deg},
                          {"residual_m", fit.residual_m}, {"columns", fit.columns},

@@ -278,10 +278,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
         const ContactLaw law = resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
         const Particles p = scenarioParticles(sc);
         // The same check the World makes, here so that the message can name the file.
-        size_t light = 0;
-        for (size_t i = 0; i < p.size(); ++i) light = p.mass[i] < p.mass[light] ? i : light;
-        chooseTimeStep(sc.world.time_step_s, sc.world.time_step_safety,
-                       criticalTimeStep(law, p.mass[light], p.radius[light], p.inertia[light] / (p.mass[light] * p.radius[light] * p.radius[light])));
+        chooseTimeStep(sc.world.time_step_s, sc.world.time_step_safety, criticalTimeStep(law, p));
     } catch (const InputError& e) {
         throw InputError(fmt::format("{}: {}", path, e.what()));
     }
