@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.21)  # PROJECT_IS_TOP_LEVEL
 project(orehold VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -59,6 +59,7 @@ add_library(orehold_app STATIC
   app/run/tilt_schedule.cpp
   app/scenario/scenario.cpp
   app/scenario/scenario_build.cpp
+  app/scenario/key_table.cpp
   app/scenario/scenario_json.cpp
   app/scenario/toml_reader.cpp
   app/scenario/units.cpp
@@ -81,12 +82,14 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_box.cpp
     tests/test_contact_law.cpp
     tests/test_disc_on_wall.cpp
+    tests/test_loading_rig.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
     tests/test_polygons.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
     tests/test_scenario_errors.cpp
+    tests/test_tilt.cpp
     tests/test_two_discs.cpp
   )
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)

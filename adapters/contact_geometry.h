@@ -42,7 +42,7 @@ inline bool segmentDiscContact(const Vec2& a, const Vec2& b, const Vec2& c, doub
     const double dist = std::sqrt(dist2);
     out.normal = dist > 0 ? Vec2(d / dist) : perp(ab).normalized();
     out.overlap = r - dist;
-    out.point = q + out.normal * (0.5 * out.overlap);
+    out.point = q - out.normal * (0.5 * out.overlap);  // the overlap spans [q - n overlap, q]
     return true;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Material of the particles and of the walls, in SI units. Defaults are the paper's where it gives
-// them (E = 10 MPa) and NOTES.md's readings where it is silent (density, Poisson's ratio).
+// them (E = 10 MPa) and the readings of scenarios/paper/README.md where it is silent (density, Poisson's ratio).
 #include <limits>
 
 namespace oh {

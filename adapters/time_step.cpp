@@ -57,8 +57,8 @@ double chooseTimeStep(double requested_s, double safety, const TimeStepLimit& li
     if (requested_s > limit.critical_s)
         throw InputError(fmt::format(
             "time_step.value = {:.4g} s is unstable: the critical step is {:.4g} s (set by the {} "
-            "of the lightest particle); use at most {:.4g} s (safety 0.2)",
-            requested_s, limit.critical_s, limit.governing, 0.2 * limit.critical_s));
+            "of the lightest particle); use at most {:.4g} s (safety {:g})",
+            requested_s, limit.critical_s, limit.governing, safety * limit.critical_s, safety));
     return requested_s;
 }
 

@@ -105,7 +105,7 @@ void WallSensors::load(std::istream& in, const std::string& source)
 {
     auto get = [&](auto& v) {
         if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
-            throw SimulationError(fmt::format("{}: truncated sensor state", source));
+            throw InputError(fmt::format("{}: truncated sensor state", source));
     };
     uint64_t walls = 0;
     get(t0_), get(steps_), get(walls);

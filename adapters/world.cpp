@@ -180,6 +180,13 @@ void World::step()
     kick();
 }
 
+void World::computeForces()
+{
+    findPairs();
+    contactForces();
+    rotationCap();
+}
+
 void World::advanceTo(double t_end_s)
 {
     while (time_s_ < t_end_s - 0.5 * dt_) step();
@@ -231,15 +238,17 @@ void World::findPairs()
                      [this](Contact& c, bool wall) { initContact(c, wall); });
 }
 
-void World::overlapBlowUp(int i, double overlap, double r, const char* with) const
+void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) const
 {
+    const std::string with = other >= 0 ? fmt::format("particle {}", other) : fmt::format("wall '{}'", walls_[wall].name);
     throw SimulationError(fmt::format(
         "blow-up at step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}) m overlaps {} by "
         "{:.3g} mm = {:.0f} % of the radius (limit {:.0f} %). Likely cause: the time step "
         "({:.3g} s, critical {:.3g} s) is too large for the stiffness (K_n = {:.3g} N/m), the "
         "material is too soft for the load, or a wall is driven into the packing too fast.",
         step_, time_s_, i, p_.pos[i].x(), p_.pos[i].y(), with, overlap * 1e3,
-        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s, law_.k_n_pp));
+        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s,
+        other >= 0 ? law_.k_n_pp : law_.k_n_pw));
 }
 
 void World::rotationCap()

@@ -13,6 +13,7 @@
 #include "box2d_broadphase.h"
 #include "contact_law/contact_law.h"
 #include "contact_list.h"
+#include "contact_points.h"
 #include "material.h"
 #include "polygon_contact.h"
 #include "particles.h"
@@ -39,6 +40,10 @@ public:
     World(const WorldDef& def, Particles particles, std::vector<WallDef> walls);
 
     void step();
+    /// The force stages of step() alone on the current state, without integrating: a loading
+    /// rig prescribes positions and velocities and reads the forces back. Each call advances
+    /// the contact springs by one time step.
+    void computeForces();
     /// Steps until time() >= t_end_s (at least the steps that fit).
     void advanceTo(double t_end_s);
 
@@ -81,6 +86,12 @@ private:
     void moveWalls();
     void findPairs();
     void contactForces();
+    void emitContactPoints();
+    void emitManifold(const Contact& c, int32_t index, const ManifoldContact& m, int first, int wall, int second);
+    void evaluateContactPoints();
+    void scatterContactPoints();
+    /// Ai et al.'s per-contact rolling models for a disc j and a disc i (or a wall, i < 0).
+    void applyRollingResistance(Contact& c, int i, int j, double wall_omega);
     void rotationCap();
     void kick();
     void initContact(Contact& c, bool wall) const;
@@ -88,7 +99,8 @@ private:
     void checkTimeStep();
     /// Rebuilds the tree and pair lists from scratch, then lays the saved springs back on.
     void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history);
-    [[noreturn]] void overlapBlowUp(int i, double overlap, double r, const char* with) const;
+    /// Stops the run: particle i overlaps particle `other` (or wall `wall` when other < 0).
+    [[noreturn]] void overlapBlowUp(int i, double overlap, double r, int other, int wall) const;
 
     ContactLaw law_;
     TimeStepLimit limit_;
@@ -106,6 +118,7 @@ private:
     std::vector<int> particle_proxy_, wall_proxy_;
     std::vector<uint8_t> particle_moved_, wall_moved_;
     ContactList contacts_;
+    ContactPointStream points_;  ///< this step's contact points, reused from step to step
     std::unique_ptr<Box2dPolygons> polygons_;
 };
 

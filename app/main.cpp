@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "errors.h"
+#include "scenario/key_table.h"
 
 int main(int argc, char** argv)
 {
@@ -31,24 +32,33 @@ int main(int argc, char** argv)
     resume_cmd->add_option("dir", resume_dir, "run folder")->required()->check(CLI::ExistingDirectory);
     resume_cmd->add_flag("--quiet", resume_quiet, "no progress output");
 
+    CLI::App* keys_cmd = app.add_subcommand("keys", "print the [contact] keys as a Markdown table (scenarios/README.md)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
+        return rc == 0 ? oh::exit_ok : oh::exit_bad_input;
     }
     try {
         if (*run_cmd) return oh::runCommand(run);
         if (*check_cmd) return oh::checkCommand(check_file, check_sets);
+        if (*keys_cmd) {
+            std::fputs(oh::contactKeyTable().c_str(), stdout);
+            return oh::exit_ok;
+        }
         return oh::resumeCommand(resume_dir, resume_quiet);
     } catch (const oh::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
-        return 2;
+        return oh::exit_bad_input;
     } catch (const oh::SimulationError& e) {
         std::fprintf(stderr, "run failed: %s\n", e.what());
-        return 3;
+        return oh::exit_run_failed;
+    } catch (const oh::OutputError& e) {
+        std::fprintf(stderr, "output failed: %s\n", e.what());
+        return oh::exit_output_failed;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return 3;
+        std::fprintf(stderr, "internal error: %s\n", e.what());
+        return oh::exit_run_failed;
     }
 }

@@ -5,6 +5,10 @@
 #include "contact_law/damping.h"
 #include "contact_law/restitution.h"
 #include "errors.h"
+#include "scenario/key_table.h"
+
+#include <fstream>
+#include <sstream>
 
 using namespace oh;
 
@@ -90,9 +94,21 @@ TEST_CASE("registry: unknown names and out-of-range values name the key and the 
                         "paper_literal, constant_torque, epsd)");
     d = {};
     d.friction_particle_deg = 90;
-    CHECK(message(d) == "contact.friction_particle_deg = 90: out of range (allowed: [0, 90) deg)");
+    CHECK(message(d) == "contact.friction_particle = 90 deg: out of range (allowed: [0, 90) deg)");
     d = {};
     d.damping = "restitution";
     d.restitution = std::exp(-2.0);
     CHECK(resolveContactLaw(d, {}, {}).zeta_n == doctest::Approx(1.0).epsilon(1e-9).scale(0));
+}
+
+TEST_CASE("scenarios/README.md carries the [contact] key table generated from the declarations")
+{
+    std::ifstream in(std::string(OREHOLD_SOURCE_DIR) + "/scenarios/README.md");
+    std::stringstream s;
+    s << in.rdbuf();
+    const std::string doc = s.str(), begin = "<!-- keys:contact begin -->\n", end = "<!-- keys:contact end -->";
+    const size_t a = doc.find(begin), b = doc.find(end);
+    REQUIRE(a != std::string::npos);
+    REQUIRE(b != std::string::npos);
+    CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == contactKeyTable());
 }

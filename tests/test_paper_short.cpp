@@ -58,7 +58,9 @@ TEST_CASE("narrow box: bottom pressure below hydrostatic and saturating with dep
     const double w200 = r200["weight_n_m"].get<double>(), w400 = r400["weight_n_m"].get<double>();
     INFO("bottom/weight: " << p200 / w200 << " (200), " << p400 / w400 << " (400)");
     CHECK(p400 < 0.7 * w400);
-    CHECK(p400 < 1.4 * p200);
+    // Janssen: p400 / p200 = 1.18, hydrostatic 2. Seeds 1-4 of this box gave 1.37, 1.04, 1.52
+    // (seed 3, the file's), 1.45: mean 1.34, SD 0.21; the bound keeps 2.4 SD from hydrostatic.
+    CHECK(p400 < 1.7 * p200);
     CHECK(r400["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
 }
 

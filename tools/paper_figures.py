@@ -251,7 +251,7 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
     for reading, sets in readings.items():
         L.append(f"- {reading}: `{' '.join(sets)}`" + (" (default)" if reading == default_reading else ""))
     L.append("- Tilt: walls rotate about the bottom centre; `method = \"gravity\"` rotates gravity instead.")
-    L.append("- Radii 3.0-5.0 mm (NOTES.md), density 3000 kg/m3, nu = 0.3, K_t/K_n = 2(1-nu)/(2-nu), "
+    L.append("- Radii 3.0-5.0 mm (scenarios/paper/README.md), density 3000 kg/m3, nu = 0.3, K_t/K_n = 2(1-nu)/(2-nu), "
              "tangential damping critical (zeta_t = 1).")
     with open(os.path.join(out, "index.md"), "w") as f:
         f.write("\n".join(L) + "\n")

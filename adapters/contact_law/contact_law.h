@@ -2,6 +2,7 @@
 // A contact law is four sub-models in fixed slots, normal -> damping -> tangential -> rolling,
 // each picked by name (the LAMMPS granular layout). ContactLawDef is what a scenario writes;
 // resolveContactLaw() validates it and turns it into the numbers the step uses.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace oh {
 
 struct ContactLawDef {
     std::string normal = "hertz_line";  ///< hertz_line | hooke
-    double normal_stiffness_n_m = 0;    ///< K_n per metre of thickness, N/m (hooke only)
+    std::optional<double> normal_stiffness_n_m; ///< K_n per metre of thickness, N/m (required by hooke)
 
     std::string damping = "ratio";      ///< ratio | restitution | none
     double damping_ratio = 1.0;         ///< zeta of critical, normal (the paper: critical)
@@ -25,8 +26,8 @@ struct ContactLawDef {
     double tangential_damping_ratio = 1.0;
 
     std::string tangential = "linear_history"; ///< linear_history | none
-    /// K_t / K_n. Default: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
-    double stiffness_ratio = -1;        ///< < 0 means "Mindlin's ratio"
+    /// K_t / K_n. Absent: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
+    std::optional<double> stiffness_ratio;
     std::string slip_reset = "spring";  ///< spring | spring_dashpot
     double friction_particle_deg = 34;  ///< particle-particle friction angle (the paper: 34 deg)
     double friction_wall_deg = 30;      ///< particle-wall friction angle (the paper: 30 deg)
@@ -35,6 +36,9 @@ struct ContactLawDef {
     double rolling_limit_mgr = 2.5;     ///< alpha in M_lim = alpha m g r (paper caps)
     double rolling_friction = 0.1;      ///< mu_r (Ai types A and C)
     double rolling_damping_ratio = 0.3; ///< eta_r of the epsd dashpot
+    /// f of Ai et al. (2011), eq. 25: 1 keeps the epsd dashpot at full mobilisation, 0 drops it
+    /// (Lethe, LIGGGHTS).
+    double rolling_limit_damping = 0.0;
 };
 
 struct ContactLaw {
@@ -47,8 +51,33 @@ struct ContactLaw {
     SlipReset reset = SlipReset::spring;
     double mu_pp = 0, mu_pw = 0;
     RollingModel rolling = RollingModel::none;
-    double alpha = 0, mu_r = 0, eta_r = 0;
+    double alpha = 0, mu_r = 0, eta_r = 0, f_r = 0;
 };
+
+/// One numeric key of [contact], declared once: the scenario reader, the validation of
+/// resolveContactLaw, the summary.json echo and the key table of the documentation all read it.
+/// The default is the member's initial value in ContactLawDef.
+struct ContactParameter {
+    const char* key;      ///< TOML key in [contact]
+    const char* unit;     ///< unit of the member and of the file's value: "" (a plain number), "Pa", "deg"
+    double lo, hi;        ///< allowed range, inclusive, in `unit`
+    const char* allowed;  ///< the range as a person reads it
+    const char* used_by;  ///< the sub-model that reads it ("normal = hooke"), or "" for every law
+    const char* doc;
+    double ContactLawDef::*value = nullptr;
+    std::optional<double> ContactLawDef::*optional = nullptr; ///< absent has a meaning (see doc)
+};
+
+/// One sub-model slot of [contact]: its key and the names of the sub-models it accepts.
+struct ContactChoice {
+    const char* key;
+    std::string ContactLawDef::*value;
+    const std::vector<std::string>& (*names)();
+    const char* doc;
+};
+
+const std::vector<ContactParameter>& contactParameters();
+const std::vector<ContactChoice>& contactChoices();
 
 /// Names accepted by each slot, in registry order (for messages and `orehold check`).
 const std::vector<std::string>& normalModelNames();

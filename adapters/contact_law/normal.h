@@ -24,7 +24,7 @@ inline double effectiveModulus(double e1_pa, double nu1, double e2_pa, double nu
 /// Hertz line contact of two parallel cylinders, linearised: K_n = (pi/4) E*, N/m per metre.
 /// The Hertz line load P' relates to the approach by d = (4 P'/(pi E*)) (ln(...) + ...), whose
 /// log term varies slowly; dropping it gives the constant stiffness used in 2D DEM
-/// (Johnson, Contact Mechanics, 1985, sec. 5.2; the reading of the paper's "Hertz" in NOTES.md).
+/// (Johnson, Contact Mechanics, 1985, sec. 5.2; the reading of the paper's "Hertz" in scenarios/paper/README.md).
 inline double hertzLineStiffness(double e_star_pa) { return 0.25 * M_PI * e_star_pa; }
 
 /// Elastic normal force, N/m: K_n * overlap (overlap > 0 when touching).

@@ -57,14 +57,7 @@ E lookup(const Entry<E> (&table)[N], const char* key, const std::string& value)
 void requireRange(const char* key, double v, double lo, double hi, const char* range)
 {
     if (!(v >= lo && v <= hi))
-        throw InputError(fmt::format("contact.{} = {}: out of range (allowed: {})", key, v, range));
-}
-
-double frictionCoefficient(const char* key, double deg)
-{
-    if (!(deg >= 0.0 && deg < 90.0))
-        throw InputError(fmt::format("contact.{} = {}: out of range (allowed: [0, 90) deg)", key, deg));
-    return std::tan(deg * M_PI / 180.0);
+        throw InputError(fmt::format("{} = {}: out of range (allowed: {})", key, v, range));
 }
 
 } // namespace
@@ -75,56 +68,101 @@ const std::vector<std::string>& tangentialModelNames() { static auto v = namesOf
 const std::vector<std::string>& slipResetNames() { static auto v = namesOf(kSlip); return v; }
 const std::vector<std::string>& rollingModelNames() { static auto v = namesOf(kRolling); return v; }
 
+const std::vector<ContactChoice>& contactChoices()
+{
+    static const std::vector<ContactChoice> rows = {
+        {"normal", &ContactLawDef::normal, normalModelNames, "normal spring: hertz_line K_n = (pi/4) E*, or hooke K_n given"},
+        {"damping", &ContactLawDef::damping, dampingModelNames, "dashpots: a ratio of critical, from a restitution, or none"},
+        {"tangential", &ContactLawDef::tangential, tangentialModelNames, "linear_history (spring, dashpot, Coulomb slider) or none"},
+        {"slip_reset", &ContactLawDef::slip_reset, slipResetNames, "while sliding: the spring alone, or spring + dashpot, carry mu F_n"},
+        {"rolling", &ContactLawDef::rolling, rollingModelNames, "the paper's cap (reduced or literal reading), Ai et al. type A or C, or none"},
+    };
+    return rows;
+}
+
+const std::vector<ContactParameter>& contactParameters()
+{
+    static const double below90 = std::nextafter(90.0, 0.0);
+    static const std::vector<ContactParameter> rows = {
+        {"normal_stiffness", "Pa", 1e-6, 1e15, "> 0 (N/m per metre of thickness, i.e. Pa)", "normal = hooke",
+         "K_n, particle-particle and particle-wall", nullptr, &ContactLawDef::normal_stiffness_n_m},
+        {"damping_ratio", "", 0, 1e3, "[0, 1000]", "damping = ratio", "zeta of critical, normal dashpot", &ContactLawDef::damping_ratio},
+        {"restitution", "", 1e-6, 1, "[1e-6, 1]", "damping = restitution",
+         "e of a head-on impact; zeta from the clamped law's e(zeta)", &ContactLawDef::restitution},
+        {"tangential_damping_ratio", "", 0, 1e3, "[0, 1000]", "", "zeta_t of critical, tangential dashpot (from the translational m_eff)",
+         &ContactLawDef::tangential_damping_ratio},
+        {"stiffness_ratio", "", 1e-6, 10, "[1e-6, 10]; absent: Mindlin's 2(1-nu)/(2-nu)", "tangential = linear_history",
+         "K_t / K_n", nullptr, &ContactLawDef::stiffness_ratio},
+        {"friction_particle", "deg", 0, below90, "[0, 90) deg", "", "particle-particle friction angle", &ContactLawDef::friction_particle_deg},
+        {"friction_wall", "deg", 0, below90, "[0, 90) deg", "", "particle-wall friction angle", &ContactLawDef::friction_wall_deg},
+        {"rolling_limit", "", 0, 1e3, "[0, 1000] (units of m g r)", "rolling = paper_reduced, paper_literal",
+         "alpha in the paper's cap M_lim = alpha m g r", &ContactLawDef::rolling_limit_mgr},
+        {"rolling_friction", "", 0, 10, "[0, 10]", "rolling = constant_torque, epsd", "mu_r: the torque cap mu_r R_r F_n",
+         &ContactLawDef::rolling_friction},
+        {"rolling_damping_ratio", "", 0, 1e3, "[0, 1000]", "rolling = epsd", "eta_r: dashpot C_r = eta_r 2 sqrt(I_r k_r)",
+         &ContactLawDef::rolling_damping_ratio},
+        {"rolling_limit_damping", "", 0, 1, "[0, 1]", "rolling = epsd",
+         "f of Ai et al. eq. 25: the share of the dashpot kept at full mobilisation (0: off, as Lethe)",
+         &ContactLawDef::rolling_limit_damping},
+    };
+    return rows;
+}
+
+namespace {
+
+/// Every row's range, with the TOML key and the value in the message.
+void validate(const ContactLawDef& def)
+{
+    for (const ContactParameter& p : contactParameters()) {
+        const std::optional<double> v = p.value ? std::optional<double>(def.*p.value) : def.*p.optional;
+        if (v && !(*v >= p.lo && *v <= p.hi))
+            throw InputError(fmt::format("contact.{} = {}{}{}: out of range (allowed: {})", p.key, *v,
+                                         *p.unit ? " " : "", p.unit, p.allowed));
+    }
+}
+
+double frictionCoefficient(double deg) { return std::tan(deg * M_PI / 180.0); }
+
+} // namespace
+
 ContactLaw resolveContactLaw(const ContactLawDef& def, const MaterialDef& particle,
                              const WallMaterialDef& wall)
 {
+    validate(def);
     ContactLaw law;
     law.normal = lookup(kNormal, "normal", def.normal);
     if (law.normal == NormalModel::hooke) {
-        requireRange("normal_stiffness", def.normal_stiffness_n_m, 1e-300, INFINITY, "> 0 N/m");
-        law.k_n_pp = law.k_n_pw = def.normal_stiffness_n_m;
+        if (!def.normal_stiffness_n_m)
+            throw InputError("contact.normal_stiffness: required with normal = \"hooke\" (allowed: > 0 Pa, i.e. N/m per metre)");
+        law.k_n_pp = law.k_n_pw = *def.normal_stiffness_n_m;
     } else {
-        requireRange("youngs_modulus", particle.youngs_modulus_pa, 1e-300, INFINITY, "> 0 Pa");
-        requireRange("poisson_ratio", particle.poisson_ratio, -1.0, 0.4999999, "(-1, 0.5)");
+        requireRange("material.youngs_modulus", particle.youngs_modulus_pa, 1e-300, INFINITY, "> 0 Pa");
+        requireRange("material.poisson_ratio", particle.poisson_ratio, -1.0, 0.4999999, "(-1, 0.5)");
         const double e = particle.youngs_modulus_pa, nu = particle.poisson_ratio;
         law.k_n_pp = hertzLineStiffness(effectiveModulus(e, nu, e, nu));
         law.k_n_pw = hertzLineStiffness(
             effectiveModulus(e, nu, wall.youngs_modulus_pa, wall.poisson_ratio));
     }
 
-    if (def.damping == "ratio") {
-        requireRange("damping_ratio", def.damping_ratio, 0.0, 1e3, "[0, 1000]");
-        law.zeta_n = def.damping_ratio;
-    } else if (def.damping == "restitution") {
-        requireRange("restitution", def.restitution, 1e-6, 1.0, "[1e-6, 1]");
-        law.zeta_n = dampingRatioForRestitution(def.restitution);
-    } else if (def.damping == "none") {
-        law.zeta_n = 0.0;
-    } else {
-        unknown("damping", def.damping, dampingModelNames());
-    }
-    requireRange("tangential_damping_ratio", def.tangential_damping_ratio, 0.0, 1e3, "[0, 1000]");
+    if (def.damping == "ratio") law.zeta_n = def.damping_ratio;
+    else if (def.damping == "restitution") law.zeta_n = dampingRatioForRestitution(def.restitution);
+    else if (def.damping == "none") law.zeta_n = 0.0;
+    else unknown("damping", def.damping, dampingModelNames());
     law.zeta_t = def.damping == "none" ? 0.0 : def.tangential_damping_ratio;
 
-    if (def.tangential == "none") {
-        law.friction = false;
-    } else if (def.tangential != "linear_history") {
-        unknown("tangential", def.tangential, tangentialModelNames());
-    }
+    if (def.tangential == "none") law.friction = false;
+    else if (def.tangential != "linear_history") unknown("tangential", def.tangential, tangentialModelNames());
     const double nu = particle.poisson_ratio;
-    law.kappa = def.stiffness_ratio < 0 ? 2.0 * (1.0 - nu) / (2.0 - nu) : def.stiffness_ratio;
-    requireRange("stiffness_ratio", law.kappa, 1e-6, 10.0, "[1e-6, 10] (or < 0 for Mindlin's)");
+    law.kappa = def.stiffness_ratio ? *def.stiffness_ratio : 2.0 * (1.0 - nu) / (2.0 - nu);
     law.reset = lookup(kSlip, "slip_reset", def.slip_reset);
-    law.mu_pp = frictionCoefficient("friction_particle_deg", def.friction_particle_deg);
-    law.mu_pw = frictionCoefficient("friction_wall_deg", def.friction_wall_deg);
+    law.mu_pp = frictionCoefficient(def.friction_particle_deg);
+    law.mu_pw = frictionCoefficient(def.friction_wall_deg);
 
     law.rolling = lookup(kRolling, "rolling", def.rolling);
-    requireRange("rolling_limit_mgr", def.rolling_limit_mgr, 0.0, 1e3, "[0, 1000] m g r");
-    requireRange("rolling_friction", def.rolling_friction, 0.0, 10.0, "[0, 10]");
-    requireRange("rolling_damping_ratio", def.rolling_damping_ratio, 0.0, 1e3, "[0, 1000]");
     law.alpha = def.rolling_limit_mgr;
     law.mu_r = def.rolling_friction;
     law.eta_r = def.rolling_damping_ratio;
+    law.f_r = def.rolling_limit_damping;
     return law;
 }
 

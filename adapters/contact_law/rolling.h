@@ -41,7 +41,42 @@ struct RollingContactParams {
     double m_max = 0; ///< mu_r R_r F_n, N m/m: the torque cap (recomputed per step from F_n)
     double k_r = 0;   ///< epsd spring, N m/rad per metre
     double c_r = 0;   ///< epsd dashpot, N m s/rad per metre
+    double f = 0;     ///< epsd: share of the dashpot that stays on at full mobilisation (0 or 1)
 };
+
+/// Rolling radius R_r of a contact (Ai et al. 2011, eq. 18): r_i r_j / (r_i + r_j) for two
+/// particles; the particle's own radius against a wall (r_j = infinity).
+inline double rollingRadius(double r_i, double r_j)
+{
+    return std::isfinite(r_j) ? r_i * r_j / (r_i + r_j) : r_i;
+}
+
+/// Equivalent rotational inertia of a contact for the epsd dashpot (Ai et al. 2011, eq. 24):
+/// 1/I_r = 1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2), each term the inertia about the contact
+/// point; against a wall (about_contact_j = infinity) I_r = I_i + m_i r_i^2.
+inline double rollingInertia(double about_contact_i, double about_contact_j)
+{
+    if (!std::isfinite(about_contact_j)) return about_contact_i;
+    return about_contact_i * about_contact_j / (about_contact_i + about_contact_j);
+}
+
+/// The per-contact rolling parameters for normal stiffness k_n (N/m per m), rolling friction
+/// mu_r, epsd dashpot ratio eta_r, rolling radius r_r (m), inertia i_r (kg m^2/m), normal
+/// force f_n (N/m). epsd: k_r = 2.25 k_n mu_r^2 R_r^2 (Ai et al., eq. 21),
+/// c_r = eta_r 2 sqrt(I_r k_r) (eq. 24).
+inline RollingContactParams rollingContactParams(RollingModel model, double k_n, double mu_r,
+                                                 double eta_r, double f_limit, double r_r,
+                                                 double i_r, double f_n)
+{
+    RollingContactParams p;
+    p.m_max = mu_r * r_r * f_n;
+    if (model == RollingModel::epsd) {
+        p.k_r = 2.25 * k_n * mu_r * mu_r * r_r * r_r;
+        p.c_r = eta_r * 2.0 * std::sqrt(i_r * p.k_r);
+        p.f = f_limit;
+    }
+    return p;
+}
 
 /// Rolling resistance torque on body i (body j gets the opposite) for a relative rotation rate
 /// omega_rel = omega_i - omega_j (rad/s). theta_r (rad) is the epsd spring's history.
@@ -56,10 +91,11 @@ inline double rollingContactTorque(RollingModel model, const RollingContactParam
     theta_r += omega_rel * dt;
     const double m_spring = -p.k_r * theta_r;
     if (std::abs(m_spring) <= p.m_max) return m_spring - p.c_r * omega_rel;
-    // Full mobilisation: the spring sits on the limit and the dashpot is off (Ai et al., eq. 25).
+    // Full mobilisation: the spring sits on the limit; the dashpot acts with the factor f
+    // (Ai et al., eq. 25: f = 0 switches it off, as Lethe and LIGGGHTS do; f = 1 keeps it).
     const double m_lim = std::copysign(p.m_max, m_spring);
     theta_r = -m_lim / p.k_r;
-    return m_lim;
+    return m_lim - p.f * p.c_r * omega_rel;
 }
 
 } // namespace oh

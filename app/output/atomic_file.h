@@ -4,15 +4,11 @@
 // a reader or a crash never sees half a file.
 #include <functional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 
-namespace oh {
+#include "errors.h"
 
-/// A file could not be written; the message names the path and the system's reason.
-struct OutputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+namespace oh {
 
 /// The name written to before the rename: path + ".tmp.<pid>".
 std::string temporaryPath(const std::string& path);

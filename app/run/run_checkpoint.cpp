@@ -29,9 +29,9 @@ std::string getString(std::istream& in, const std::string& source)
 {
     uint64_t n = 0;
     if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n > (uint64_t(1) << 34))
-        throw SimulationError(fmt::format("{}: truncated checkpoint", source));
+        throw InputError(fmt::format("{}: truncated checkpoint", source));
     std::string s(n, '\0');
-    if (!in.read(s.data(), std::streamsize(n))) throw SimulationError(fmt::format("{}: truncated checkpoint", source));
+    if (!in.read(s.data(), std::streamsize(n))) throw InputError(fmt::format("{}: truncated checkpoint", source));
     return s;
 }
 
@@ -63,8 +63,8 @@ void Runner::readCheckpoint()
     if (!in) throw InputError(fmt::format("{}: no checkpoint to resume from", path));
     char magic[sizeof kMagic];
     if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
-        throw SimulationError(fmt::format("{}: not an orehold checkpoint (or another version)", path));
-    if (!in.read(reinterpret_cast<char*>(&clock_), sizeof clock_)) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+        throw InputError(fmt::format("{}: not an orehold checkpoint (or another version)", path));
+    if (!in.read(reinterpret_cast<char*>(&clock_), sizeof clock_)) throw InputError(fmt::format("{}: truncated checkpoint", path));
     // Events first: walls removed or tilted by then must be so before the contacts are restored.
     if (!std::isnan(clock_.t0_s)) applyEvents(clock_.t0_s);
     readWorldState(in, *world_, path);
@@ -74,13 +74,13 @@ void Runner::readCheckpoint()
     in.read(reinterpret_cast<char*>(&count), sizeof count);
     series_.restoreRows(std::move(rows), count);
     in.read(reinterpret_cast<char*>(&frames), sizeof frames);
-    if (!in || frames > 10'000'000) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+    if (!in || frames > 10'000'000) throw InputError(fmt::format("{}: truncated checkpoint", path));
     for (uint64_t k = 0; k < frames; ++k) {
         double t = 0;
         in.read(reinterpret_cast<char*>(&t), sizeof t);
         frame_files_.emplace_back(t, getString(in, path));
     }
-    if (!in) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+    if (!in) throw InputError(fmt::format("{}: truncated checkpoint", path));
 }
 
 } // namespace oh

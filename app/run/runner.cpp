@@ -73,7 +73,7 @@ int Runner::run()
             if (!opt_.quiet) finishProgressLine();
             fmt::print(stderr, "stopped at t = {:.4f} s (step {}); checkpoint written. Continue with: orehold resume {}\n",
                        world_->time(), world_->stepCount(), opt_.out_dir);
-            return 130;
+            return exit_interrupted;
         }
         stepOnce();
         if ((clock_.steps_run & 255) == 0) {
@@ -95,11 +95,10 @@ void Runner::stepOnce()
     ++clock_.steps_run;
     clock_.particle_steps += double(world_->particles().size());
     if (clock_.phase == Phase::measure) sensors_->observe(*world_);
+    // Every step, so that when a particle leaves does not depend on output.series_every.
+    removeSunkParticles();
     const double t = world_->time(), half = 0.5 * world_->timeStep();
-    if (t >= clock_.next_series_s - half) {
-        removeSunkParticles();
-        sampleSeries();
-    }
+    if (t >= clock_.next_series_s - half) sampleSeries();
     if (t >= clock_.next_check_s - half) {
         clock_.next_check_s += sc_.procedure.settle_check_s;
         phaseLogic();
@@ -201,9 +200,7 @@ void Runner::applyEvents(double t0)
 void Runner::applyGravityTilt()
 {
     if (gravity_tilt_.time_s.empty()) return;
-    const double a = -gravity_tilt_.angleAt(world_->time() + world_->timeStep());
-    const Vec2 g0 = sc_.world.gravity_m_s2;
-    world_->setGravity(Vec2(std::cos(a) * g0.x() - std::sin(a) * g0.y(), std::sin(a) * g0.x() + std::cos(a) * g0.y()));
+    world_->setGravity(gravityInTiltedHold(sc_.world.gravity_m_s2, gravity_tilt_.angleAt(world_->time() + world_->timeStep())));
 }
 
 void Runner::addNextLayer()

@@ -1,6 +1,7 @@
 #include "run/tilt_schedule.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace oh {
 
@@ -11,6 +12,12 @@ double TiltSchedule::angleAt(double t) const
     const size_t k = std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin();
     const double u = (t - time_s[k - 1]) / (time_s[k] - time_s[k - 1]);
     return angle_rad[k - 1] + u * (angle_rad[k] - angle_rad[k - 1]);
+}
+
+Vec2 gravityInTiltedHold(const Vec2& g0, double angle_rad)
+{
+    const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+    return Vec2(c * g0.x() + s * g0.y(), -s * g0.x() + c * g0.y());
 }
 
 TiltSchedule tiltSchedule(const ScenarioDef& s, double t0, const std::string& method)

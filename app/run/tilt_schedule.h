@@ -14,6 +14,10 @@ struct TiltSchedule {
     double angleAt(double t) const;
 };
 
+/// Gravity in the frame of a hold tilted by angle_rad (counter-clockwise, as the walls turn when
+/// tilted by walls): the hold's g0 turned by -angle_rad.
+Vec2 gravityInTiltedHold(const Vec2& g0, double angle_rad);
+
 /// The tilt events of one method ("walls" or "gravity"), timed from t0.
 TiltSchedule tiltSchedule(const ScenarioDef& s, double t0, const std::string& method);
 

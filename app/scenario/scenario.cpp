@@ -98,27 +98,48 @@ void readMaterial(Section s, MaterialDef& m, WallMaterialDef& w)
     s.finish();
 }
 
+/// The unit a contact parameter declares, as the reader's dimension and its factor to the member.
+Dim contactDim(const ContactParameter& p, double& per_unit)
+{
+    per_unit = std::string(p.unit) == "deg" ? kDeg : 1.0;
+    return std::string(p.unit) == "deg" ? Dim::angle : Dim::pressure;
+}
+
+/// A key that only one sub-model reads is an error with another one, saying which it belongs to.
+void requireUsedBy(Section& s, const ContactParameter& p, const ContactLawDef& c)
+{
+    const std::string used_by = p.used_by;  // "slot = name, name"
+    const size_t eq = used_by.find(" = ");
+    if (eq == std::string::npos) return;
+    const std::string slot = used_by.substr(0, eq);
+    for (const ContactChoice& ch : contactChoices()) {
+        if (slot != ch.key) continue;
+        const std::string& chosen = c.*ch.value;
+        std::string names = used_by.substr(eq + 3);
+        for (size_t a = 0, b; a <= names.size(); a = b + 2) {
+            b = names.find(", ", a);
+            if (b == std::string::npos) b = names.size();
+            if (names.substr(a, b - a) == chosen) return;
+        }
+        s.fail(p.key, fmt::format("is used only with {} (this scenario has {} = \"{}\")", used_by, slot, chosen));
+    }
+}
+
 void readContact(Section s, ContactLawDef& c)
 {
-    c.normal = s.choice("normal", c.normal, normalModelNames());
-    if (c.normal == "hooke")
-        c.normal_stiffness_n_m = s.quantity("normal_stiffness", Dim::pressure, 0, 1e-6, 1e15,
-                                            "> 0 (N/m per metre of thickness, i.e. Pa)");
-    c.damping = s.choice("damping", c.damping, dampingModelNames());
-    c.damping_ratio = s.number("damping_ratio", c.damping_ratio, 0, 1e3, "[0, 1000]");
-    c.restitution = s.number("restitution", c.restitution, 1e-6, 1, "[1e-6, 1]");
-    c.tangential_damping_ratio = s.number("tangential_damping_ratio", c.tangential_damping_ratio, 0, 1e3, "[0, 1000]");
-    c.tangential = s.choice("tangential", c.tangential, tangentialModelNames());
-    c.stiffness_ratio = s.number("stiffness_ratio", c.stiffness_ratio, -1, 10, "(0, 10], or -1 for Mindlin's 2(1-nu)/(2-nu)");
-    c.slip_reset = s.choice("slip_reset", c.slip_reset, slipResetNames());
-    c.friction_particle_deg = s.quantity("friction_particle", Dim::angle, c.friction_particle_deg * kDeg, 0,
-                                         std::nextafter(90 * kDeg, 0.0), "[0, 90) deg") / kDeg;
-    c.friction_wall_deg = s.quantity("friction_wall", Dim::angle, c.friction_wall_deg * kDeg, 0,
-                                     std::nextafter(90 * kDeg, 0.0), "[0, 90) deg") / kDeg;
-    c.rolling = s.choice("rolling", c.rolling, rollingModelNames());
-    c.rolling_limit_mgr = s.number("rolling_limit", c.rolling_limit_mgr, 0, 1e3, "[0, 1000] (units of m g r)");
-    c.rolling_friction = s.number("rolling_friction", c.rolling_friction, 0, 10, "[0, 10]");
-    c.rolling_damping_ratio = s.number("rolling_damping_ratio", c.rolling_damping_ratio, 0, 1e3, "[0, 1000]");
+    for (const ContactChoice& ch : contactChoices()) c.*ch.value = s.choice(ch.key, c.*ch.value, ch.names());
+    for (const ContactParameter& p : contactParameters()) {
+        if (s.has(p.key)) requireUsedBy(s, p, c);
+        if (p.optional && !s.has(p.key)) continue;
+        double& v = p.value ? c.*p.value : (c.*p.optional).emplace(0.0);
+        if (*p.unit) {
+            double k = 1;
+            const Dim d = contactDim(p, k);
+            v = s.quantity(p.key, d, v * k, p.lo * k, p.hi * k, p.allowed) / k;
+        } else {
+            v = s.number(p.key, v, p.lo, p.hi, p.allowed);
+        }
+    }
     s.finish();
 }
 

@@ -2,10 +2,27 @@
 // each key name.
 #include "scenario/scenario.h"
 
+#include <fmt/format.h>
+
+#include "contact_law/contact_law.h"
+
 namespace oh {
 namespace {
 
 nlohmann::json point(const Vec2& p) { return {p.x(), p.y()}; }
+
+/// [contact] from its declaration: key_unit = value, null for an absent optional key.
+nlohmann::json contactJson(const ContactLawDef& c)
+{
+    nlohmann::json j;
+    for (const ContactChoice& ch : contactChoices()) j[ch.key] = c.*ch.value;
+    for (const ContactParameter& p : contactParameters()) {
+        const std::string key = *p.unit ? fmt::format("{}_{}", p.key, p.unit) : p.key;
+        if (p.value) j[key] = c.*p.value;
+        else j[key] = c.*p.optional ? nlohmann::json(*(c.*p.optional)) : nlohmann::json(nullptr);
+    }
+    return j;
+}
 
 } // namespace
 
@@ -30,13 +47,7 @@ nlohmann::json scenarioJson(const ScenarioDef& s)
                       {"poisson_ratio", s.world.material.poisson_ratio},
                       {"wall_youngs_modulus_pa", std::isfinite(s.world.wall_material.youngs_modulus_pa)
                                                      ? json(s.world.wall_material.youngs_modulus_pa) : json("rigid")}}},
-        {"contact", {{"normal", c.normal}, {"normal_stiffness_n_m", c.normal_stiffness_n_m}, {"damping", c.damping},
-                     {"damping_ratio", c.damping_ratio}, {"restitution", c.restitution},
-                     {"tangential_damping_ratio", c.tangential_damping_ratio}, {"tangential", c.tangential},
-                     {"stiffness_ratio", c.stiffness_ratio}, {"slip_reset", c.slip_reset},
-                     {"friction_particle_deg", c.friction_particle_deg}, {"friction_wall_deg", c.friction_wall_deg},
-                     {"rolling", c.rolling}, {"rolling_limit_mgr", c.rolling_limit_mgr},
-                     {"rolling_friction", c.rolling_friction}, {"rolling_damping_ratio", c.rolling_damping_ratio}}},
+        {"contact", contactJson(c)},
         {"particles", {{"shape", s.shapes.shape}, {"polygon", s.shapes.polygon}, {"sides", s.shapes.sides},
                        {"elongation", s.shapes.elongation}, {"angularity", s.shapes.angularity},
                        {"polygon_fraction", s.shapes.polygon_fraction}, {"radius_min_m", s.sizes.r_min_m}, {"radius_max_m", s.sizes.r_max_m},
