@@ -57,11 +57,16 @@ add_library(orehold_app STATIC
   app/run/run_outputs.cpp
   app/run/runner.cpp
   app/run/tilt_schedule.cpp
+  app/scenario/expectations.cpp
   app/scenario/scenario.cpp
   app/scenario/scenario_build.cpp
   app/scenario/scenario_json.cpp
   app/scenario/toml_reader.cpp
   app/scenario/units.cpp
+  app/sweep/sweep_command.cpp
+  app/sweep/sweep_jobs.cpp
+  app/sweep/sweep_plan.cpp
+  app/sweep/sweep_table.cpp
 )
 target_include_directories(orehold_app PUBLIC app)
 target_link_libraries(orehold_app PUBLIC orehold_core orehold_output tomlplusplus::tomlplusplus
@@ -81,12 +86,14 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_box.cpp
     tests/test_contact_law.cpp
     tests/test_disc_on_wall.cpp
+    tests/test_expectations.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
     tests/test_polygons.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
     tests/test_scenario_errors.cpp
+    tests/test_sweep.cpp
     tests/test_two_discs.cpp
   )
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
@@ -107,6 +114,8 @@ if(OREHOLD_BUILD_TESTS)
   endforeach()
   add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
+  add_test(NAME sweep_cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_cli_test.sh $<TARGET_FILE:orehold>
+           ${CMAKE_BINARY_DIR}/sweep_cli_test)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
   target_link_libraries(write_sample_outputs PRIVATE orehold_output)
   add_test(NAME vtk_readback

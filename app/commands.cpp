@@ -73,6 +73,7 @@ int checkCommand(const std::string& file, const std::vector<std::string>& sets)
     fmt::print("{}: ok\n", file);
     fmt::print("  {}\n", sc.title);
     for (const auto& [k, v] : d.items()) fmt::print("  {:<32} {}\n", k, v.dump());
+    for (const ExpectDef& e : sc.expect) fmt::print("  expect {} in [{:.6g}, {:.6g}]\n", e.key, e.min, e.max);
     return 0;
 }
 

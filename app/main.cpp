@@ -25,6 +25,19 @@ int main(int argc, char** argv)
     check_cmd->add_option("file", check_file, "scenario (.toml)")->required()->check(CLI::ExistingFile);
     check_cmd->add_option("--set", check_sets, "override a key");
 
+    oh::SweepArgs sweep;
+    CLI::App* sweep_cmd = app.add_subcommand("sweep", "run a scenario for every combination of values and seeds, and tabulate the results");
+    sweep_cmd->add_option("file", sweep.file, "scenario (.toml)")->required()->check(CLI::ExistingFile);
+    sweep_cmd->add_option("--vary", sweep.vary, "key=v1,v2,... (TOML values, as for --set); repeat for more keys");
+    sweep_cmd->add_option("--seeds", sweep.seeds, "run seeds 1 to N of every combination (default: the scenario's seed)")
+        ->check(CLI::Range(1, 1000000));
+    sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: the number of cores)")->check(CLI::Range(1, 4096));
+    sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder (default: runs/<scenario name>_sweep)");
+    sweep_cmd->add_option("--emit", sweep.emit, "write one shell command per run to this file instead of running them");
+    sweep_cmd->add_flag("--collect", sweep.collect, "only build sweep.csv and sweep.json from the run folders")
+        ->excludes(sweep_cmd->get_option("--emit"));
+    sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress output");
+
     std::string resume_dir;
     bool resume_quiet = false;
     CLI::App* resume_cmd = app.add_subcommand("resume", "continue a run from its last checkpoint");
@@ -40,6 +53,7 @@ int main(int argc, char** argv)
     try {
         if (*run_cmd) return oh::runCommand(run);
         if (*check_cmd) return oh::checkCommand(check_file, check_sets);
+        if (*sweep_cmd) return oh::sweepCommand(sweep);
         return oh::resumeCommand(resume_dir, resume_quiet);
     } catch (const oh::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

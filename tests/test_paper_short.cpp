@@ -26,6 +26,7 @@ nlohmann::json runScenario(const std::string& rel, const std::vector<std::string
     std::vector<std::string> all = sets;
     all.push_back("output.vtk=false");
     all.push_back("output.pictures=false");
+    all.push_back("expect=[]");  // the tutorial's expectations are for the tutorial as written
     REQUIRE(Runner(loadScenario(std::string(OREHOLD_SOURCE_DIR) + "/scenarios/" + rel, all), opt).run() == 0);
     std::ifstream in(dir / "summary.json");
     std::stringstream s;

@@ -2,6 +2,7 @@
 // final state as an uninterrupted one.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,11 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
         CHECK_MESSAGE(fs::exists(dir / f), f);
     const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
     CHECK(s["results"]["particles"] == 200);
+    std::vector<std::string> keys;  // what [[expect]] accepts is what the runner writes
+    for (const auto& [k, v] : s["results"].items()) keys.push_back(k);
+    std::vector<std::string> known = resultKeys();
+    std::sort(known.begin(), known.end());
+    CHECK(keys == known);
     CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
     CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));

@@ -39,7 +39,7 @@ void Runner::writeFrame()
     clock_.next_frame_s += sc_.output.frame_every_s;
 }
 
-void Runner::writeResults() const
+std::vector<ExpectOutcome> Runner::writeResults() const
 {
     const World& w = *world_;
     const std::string& dir = opt_.out_dir;
@@ -110,13 +110,16 @@ void Runner::writeResults() const
                                          sc_.procedure.settle_min_s, sc_.procedure.settle_max_s)},
         {"events_start_s", clock_.t0_s},
     };
+    const std::vector<ExpectOutcome> expectations = checkExpectations(sc_.expect, results);
     nlohmann::json summary = {{"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
-                              {"timings", timings}, {"results", results}};
+                              {"timings", timings}, {"results", results},
+                              {"expectations", expectationsJson(expectations)}};
     writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");
     if (!opt_.quiet)
         fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
                    "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,
                    clock_.wall_seconds, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
+    return expectations;
 }
 
 } // namespace oh

@@ -84,8 +84,12 @@ int Runner::run()
     clock_.wall_seconds = wall_before + wallClock() - session_start_wall_;
     progress(true);
     if (!opt_.quiet) finishProgressLine();
-    writeResults();
-    return 0;
+    bool all_passed = true;
+    for (const ExpectOutcome& o : writeResults()) {
+        fmt::print("{}\n", describe(o));
+        all_passed &= o.passed;
+    }
+    return all_passed ? 0 : kExpectationFailedExit;
 }
 
 void Runner::stepOnce()

@@ -51,7 +51,8 @@ public:
     /// Continues the run in opt.out_dir from its checkpoint (scenario as saved in that folder).
     static Runner resume(ScenarioDef scenario, RunOptions opt);
 
-    /// Runs to the end or to a stop; returns the process exit code (0, or 130 when stopped).
+    /// Runs to the end or to a stop; returns the process exit code (0; kExpectationFailedExit when
+    /// an [[expect]] of the scenario failed; 130 when stopped).
     int run();
 
 private:
@@ -69,7 +70,8 @@ private:
     void writeFrame();
     void writeCheckpoint() const;
     void readCheckpoint();
-    void writeResults() const;
+    /// Writes the run's files; returns the scenario's expectations checked against the results.
+    std::vector<ExpectOutcome> writeResults() const;
     void progress(bool force);
 
     ScenarioDef sc_;

@@ -272,6 +272,9 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     readSensors(top.section("sensors"), sc.sensors);
     readOutput(top.section("output"), sc.output);
     readTimeStep(top.section("time_step"), sc.world);
+    std::vector<std::string> wall_names;
+    for (const WallDef& w : containerWalls(sc)) wall_names.push_back(w.name);
+    sc.expect = readExpectations(top, wall_names);
     top.finish();
     // Cross-checks that need several sections: the law (its own messages) and the fill.
     try {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "packing.h"
+#include "scenario/expectations.h"
 #include "wall_sensors.h"
 #include "world.h"
 
@@ -90,6 +91,7 @@ struct ScenarioDef {
     ProcedureDef procedure;
     SensorsDef sensors;
     OutputDef output;
+    std::vector<ExpectDef> expect;  ///< [[expect]]: checked at the end of the run
 };
 
 /// Reads a scenario; `overrides` are "key=value" strings (--set), value in TOML syntax.

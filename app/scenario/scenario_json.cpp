@@ -54,6 +54,7 @@ nlohmann::json scenarioJson(const ScenarioDef& s)
         {"output", {{"series_every_s", s.output.series_every_s}, {"frame_every_s", s.output.frame_every_s},
                     {"vtk", s.output.vtk}, {"pictures", s.output.pictures}, {"color_by", s.output.color_by},
                     {"checkpoint_every_s", s.output.checkpoint_every_s}}},
+        {"expect", expectDefsJson(s.expect)},
         {"time_step", {{"safety", s.world.time_step_safety}, {"value_s", s.world.time_step_s},
                        {"max_overlap", s.world.max_overlap_fraction}}},
     };

@@ -205,7 +205,7 @@ std::vector<Section> Section::sections(const char* key)
     const toml::node* n = node(key);
     if (!n) return out;
     const toml::array* a = n->as_array();
-    if (!a || !a->is_array_of_tables()) fail(key, fmt::format("expected an array of tables ([[{}]])", fullKey(key)));
+    if (!a || (!a->empty() && !a->is_array_of_tables())) fail(key, fmt::format("expected an array of tables ([[{}]])", fullKey(key)));
     for (size_t k = 0; k < a->size(); ++k)
         out.emplace_back((*a)[k].as_table(), fmt::format("{}[{}]", fullKey(key), k), origins_);
     return out;

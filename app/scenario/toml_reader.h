@@ -53,6 +53,8 @@ public:
     void finish() const;
 
     [[noreturn]] void fail(const char* key, const std::string& message) const;
+    /// "file:line" where this table was written.
+    std::string location() const { return where(path_); }
     const std::string& path() const { return path_; }
 
 private:

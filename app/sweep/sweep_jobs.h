@@ -1,0 +1,29 @@
+#pragma once
+// The processes of a sweep: each run is `orehold run` (or `orehold resume` where an interrupted run
+// left a checkpoint) of this same binary, its output going to log.txt in its folder.
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+#include "sweep/sweep_plan.h"
+
+namespace oh {
+
+/// This program's own path (/proc/self/exe), so that the children are the same build.
+std::string selfExecutable();
+
+/// The command that carries out `run` in `dir` (absolute paths).
+std::vector<std::string> childArgv(const std::string& exe, const std::string& file, const PlannedRun& run,
+                                   const std::string& dir);
+
+/// One shell line for --emit: makes the folder, runs, sends the output to its log.txt.
+std::string shellLine(const std::vector<std::string>& argv, const std::string& dir);
+
+/// Starts argv with stdout and stderr appended to log_path. Throws std::runtime_error.
+pid_t spawnLogged(const std::vector<std::string>& argv, const std::string& log_path);
+
+/// A child that has ended, without blocking: its pid and exit code (128 + signal if killed), or
+/// false when none has.
+bool reapFinished(pid_t& pid, int& exit_code);
+
+} // namespace oh

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# `orehold sweep` as a user meets it: a 2 x 2 sweep of a tiny scenario, a rerun that skips the
+# finished runs, an interrupted sweep continued, --emit and --collect, a bad --vary refused, and a
+# failing [[expect]] (exit 5 from run, a row in the sweep table).
+set -u
+bin="$1"; work="$2"
+rm -rf "$work"; mkdir -p "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+rows() { tail -n +2 "$1" | wc -l; }
+
+cat > "$work/tiny.toml" <<'TOML'
+title = "Tiny box"
+[particles]
+count = 40
+[container]
+width = "60 mm"
+height = "100 mm"
+[procedure]
+settle_max = "0.1 s"
+run_after = "0.01 s"
+[sensors]
+bins = 4
+window = "0.01 s"
+[output]
+vtk = false
+pictures = false
+[[expect]]
+key = "particles"
+value = 40.0
+tolerance = 0.0
+TOML
+vary=(--vary 'contact.rolling_limit=0.5,2.5')
+
+"$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --jobs 2 --out "$work/sw" 2> "$work/sw1.txt"; rc=$?
+[ $rc -eq 0 ] || fail "sweep exited $rc: $(cat "$work/sw1.txt")"
+[ "$(rows "$work/sw/sweep.csv")" -eq 4 ] || fail "sweep.csv: $(cat "$work/sw/sweep.csv")"
+[ "$(grep -c ',ok,0,' "$work/sw/sweep.csv")" -eq 4 ] || fail "not 4 ok rows: $(cat "$work/sw/sweep.csv")"
+head -1 "$work/sw/sweep.csv" | grep -q '^contact.rolling_limit,seed,status,exit_code,wall_s,message,.*surface_fit.angle_deg.*,expect:particles$' \
+  || fail "sweep.csv header: $(head -1 "$work/sw/sweep.csv")"
+grep -q '^2.5,2,ok,' "$work/sw/sweep.csv" || fail "no row for 2.5, seed 2"
+grep -q '"runs"' "$work/sw/sweep.json" || fail "no sweep.json"
+
+# A rerun skips what is finished: only the run whose summary was taken away runs again.
+ls "$work"/sw/*/summary.json | sort > "$work/summaries.txt"
+first=$(head -1 "$work/summaries.txt")
+inodes_before=$(tail -n +2 "$work/summaries.txt" | xargs stat -c %i)
+rm "$first"
+"$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --jobs 2 --out "$work/sw" 2> "$work/sw2.txt" || fail "rerun exited $?"
+grep -q "4 runs in .*, 3 finished already, 1 to run" "$work/sw2.txt" || fail "rerun: $(cat "$work/sw2.txt")"
+[ -f "$first" ] || fail "the missing run was not run again"
+[ "$(tail -n +2 "$work/summaries.txt" | xargs stat -c %i)" = "$inodes_before" ] || fail "finished runs were run again"
+
+# Interrupted (SIGINT) in the middle of a run, then continued: the run resumes from its checkpoint.
+long=(--vary 'procedure.settle_max="2.5 s"' --vary 'procedure.settle_energy="0 J/m"')
+"$bin" sweep "$work/tiny.toml" "${long[@]}" --jobs 1 --out "$work/int" --quiet &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid; rc=$?
+[ $rc -eq 130 ] || fail "interrupted sweep exited $rc, expected 130"
+grep -q ',interrupted,130,' "$work/int/sweep.csv" || fail "interrupted run not in the table: $(cat "$work/int/sweep.csv")"
+ls "$work"/int/*/checkpoint.bin > /dev/null || fail "no checkpoint in the interrupted run"
+"$bin" sweep "$work/tiny.toml" "${long[@]}" --jobs 1 --out "$work/int" 2> "$work/int.txt" || fail "continued sweep exited $?"
+grep -q "0 finished already, 1 to run" "$work/int.txt" || fail "continued sweep: $(cat "$work/int.txt")"
+grep -q '^2.5 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(cat "$work/int/sweep.csv")"
+
+# --emit writes the commands; run them as a batch system would, then --collect.
+"$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --out "$work/em" --emit "$work/jobs.txt" > /dev/null || fail "--emit exited $?"
+[ "$(wc -l < "$work/jobs.txt")" -eq 4 ] || fail "jobs.txt: $(cat "$work/jobs.txt")"
+bash "$work/jobs.txt" || fail "the emitted commands failed"
+"$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --out "$work/em" --collect --quiet || fail "--collect exited $?"
+[ "$(grep -c ',ok,0,' "$work/em/sweep.csv")" -eq 4 ] || fail "collected table: $(cat "$work/em/sweep.csv")"
+
+# A bad --vary value is refused before anything runs, naming the key.
+"$bin" sweep "$work/tiny.toml" --vary 'contact.friction_particle="20 deg","95 deg"' --out "$work/bad" 2> "$work/bad.txt"; rc=$?
+[ $rc -eq 2 ] || fail "bad --vary exited $rc, expected 2"
+grep -q 'contact.friction_particle: value "95 deg" refused' "$work/bad.txt" || fail "bad --vary message: $(cat "$work/bad.txt")"
+[ -z "$(ls -A "$work/bad" 2> /dev/null)" ] || fail "a refused sweep left files"
+
+# A failing expectation: exit 5 from run, with the value printed; the sweep records it.
+printf 'base = "tiny.toml"\n[[expect]]\nkey = "particles"\nmin = 41.0\n' > "$work/fail.toml"
+"$bin" run "$work/fail.toml" --out "$work/f" --quiet > "$work/f.txt"; rc=$?
+[ $rc -eq 5 ] || fail "failing expectation exited $rc, expected 5"
+grep -q "expect particles = 40 in \[41, inf\]: FAIL" "$work/f.txt" || fail "expectation line: $(cat "$work/f.txt")"
+"$bin" sweep "$work/fail.toml" --out "$work/fs" --quiet; rc=$?
+[ $rc -eq 5 ] || fail "sweep with a failing expectation exited $rc, expected 5"
+grep -q ',expectation_failed,5,.*,fail$' "$work/fs/sweep.csv" || fail "sweep row: $(cat "$work/fs/sweep.csv")"
+echo "sweep cli ok"

@@ -1,0 +1,141 @@
+// orehold sweep, without running anything: --vary parsing and refusal, the combinations, the
+// table, and what a run folder says about its run.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "errors.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_table.h"
+
+using namespace oh;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSmallBox = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/tutorial/small_box.toml";
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+nlohmann::json fakeSummary(double angle, bool passed)
+{
+    return {{"timings", {{"wall_seconds", 1.5}}},
+            {"results", {{"particles", 200}, {"surface_fit", {{"angle_deg", angle}, {"method", "text is left out"}}},
+                         {"walls", {{{"name", "bottom"}, {"normal_force_n_m", 12.5}, {"force_n_m", {0.25, -12.5}}}}}}},
+            {"expectations", {{{"key", "surface_fit.angle_deg"}, {"passed", passed}}}}};
+}
+
+} // namespace
+
+TEST_CASE("--vary: values split at top-level commas, TOML quotes and brackets kept whole")
+{
+    const Vary a = parseVary("contact.friction_particle=\"20 deg\", \"30,5 deg\"");
+    CHECK(a.key == "contact.friction_particle");
+    CHECK(a.values == std::vector<std::string>{"\"20 deg\"", "\"30,5 deg\""});
+    CHECK(parseVary("particles.radii=[\"3 mm\",\"4 mm\"],[\"5 mm\"]").values ==
+          std::vector<std::string>{"[\"3 mm\",\"4 mm\"]", "[\"5 mm\"]"});
+    CHECK(parseVary("contact.rolling_limit=0.5").values == std::vector<std::string>{"0.5"});
+    CHECK(displayValue("\"20 deg\"") == "20 deg");
+    CHECK(displayValue("2") == 2);
+    CHECK(displayValue("[\"3 mm\"]") == "[\"3 mm\"]");
+    CHECK(contains(errorOf([] { parseVary("contact.rolling_limit"); }), "expected key=v1,v2"));
+    CHECK(contains(errorOf([] { parseVary("contact.rolling_limit=0.5,,2.5"); }), "--vary contact.rolling_limit: an empty value"));
+    CHECK(contains(errorOf([] { parseVary("contact.slip_reset=\"spring"); }), "--vary contact.slip_reset: unbalanced"));
+}
+
+TEST_CASE("the plan: every combination times the seeds, first --vary slowest, one folder each")
+{
+    const std::vector<Vary> vary = {{"contact.rolling_limit", {"0.5", "2.5"}},
+                                    {"contact.slip_reset", {"\"spring\"", "\"spring_dashpot\"", "\"spring dashpot\""}}};
+    const std::vector<PlannedRun> plan = expandPlan(vary, {1, 2});
+    REQUIRE(plan.size() == 12);
+    CHECK(plan[0].sets == std::vector<std::pair<std::string, std::string>>{{"contact.rolling_limit", "0.5"}, {"contact.slip_reset", "\"spring\""}});
+    CHECK(plan[0].seed == 1);
+    CHECK(plan[1].seed == 2);
+    CHECK(plan[2].sets[1].second == "\"spring_dashpot\"");
+    CHECK(plan[6].sets[0].second == "2.5");
+    CHECK(plan[11].sets[1].second == "\"spring dashpot\"");
+    std::set<std::string> dirs;
+    for (const PlannedRun& r : plan) dirs.insert(r.dir);
+    CHECK(dirs.size() == plan.size());  // "spring dashpot" and "spring_dashpot" do not share a folder
+    CHECK(plan[0].dir.rfind("contact.rolling_limit=0.5_contact.slip_reset=spring_seed1_", 0) == 0);
+    CHECK(runDirName(plan[0].sets, 1) == plan[0].dir);  // the same values find the same folder again
+    CHECK(runSets(plan[3]) == std::vector<std::string>{"contact.rolling_limit=0.5", "contact.slip_reset=\"spring_dashpot\"", "seed=2"});
+    CHECK(expandPlan({}, {3}).size() == 1);
+    CHECK(contains(errorOf([&] { expandPlan({vary[0], vary[0]}, {1}); }), "--vary contact.rolling_limit: given twice"));
+    CHECK(contains(errorOf([] { expandPlan({{"seed", {"1"}}}, {1}); }), "--seeds"));
+}
+
+TEST_CASE("bad --vary keys and values are refused before anything runs, naming the key")
+{
+    const auto refuse = [](const std::vector<Vary>& vary) {
+        return errorOf([&] { validatePlan(kSmallBox, vary, expandPlan(vary, {1})); });
+    };
+    CHECK(contains(refuse({{"contact.frictionz", {"0.5"}}}), "contact.frictionz: unknown key"));
+    const std::string bad = refuse({{"contact.friction_particle", {"\"20 deg\"", "\"95 deg\""}}});
+    CHECK(contains(bad, "--vary contact.friction_particle: value \"95 deg\" refused"));
+    CHECK(contains(bad, "(allowed: [0, 90) deg)"));
+    CHECK(contains(refuse({{"contact.slip_reset", {"spring"}}}), "--vary contact.slip_reset: value spring refused"));
+    // Each value alone is fine; one pair of them is not.
+    const std::string combo = refuse({{"particles.radius_min", {"\"3 mm\"", "\"4.5 mm\""}}, {"particles.radius_max", {"\"4 mm\"", "\"5 mm\""}}});
+    CHECK(contains(combo, "the combination particles.radius_min=\"4.5 mm\" particles.radius_max=\"4 mm\" is refused"));
+    CHECK(contains(combo, "radius_max: is smaller than radius_min"));
+    CHECK(refuse({{"contact.rolling_limit", {"0.5", "2.5"}}}) == "(no error)");
+}
+
+TEST_CASE("the table: varied values, seed, outcome, every scalar result, expectations")
+{
+    const std::vector<Vary> vary = {{"contact.rolling_limit", {"0.5", "2.5"}}};
+    const std::vector<PlannedRun> plan = expandPlan(vary, {1});
+    std::vector<RunRecord> rows(2);
+    rows[0].run = plan[0], rows[0].status = RunStatus::ok, rows[0].exit_code = 0, rows[0].wall_s = 1.5;
+    rows[0].summary = fakeSummary(24.25, true);
+    rows[1].run = plan[1], rows[1].status = RunStatus::failed, rows[1].exit_code = 3, rows[1].wall_s = 0.5;
+    rows[1].message = "run failed: particle 7, step 12, \"overlap\"";
+    const std::string csv = sweepCsv(vary, rows);
+    const std::string header = csv.substr(0, csv.find('\n'));
+    CHECK(header == "contact.rolling_limit,seed,status,exit_code,wall_s,message,particles,surface_fit.angle_deg,"
+                    "walls.bottom.force_n_m.0,walls.bottom.force_n_m.1,walls.bottom.normal_force_n_m,expect:surface_fit.angle_deg");
+    CHECK(contains(csv, "\n0.5,1,ok,0,1.5,,200,24.25,0.25,-12.5,12.5,pass\n"));
+    CHECK(contains(csv, "\n2.5,1,failed,3,0.5,\"run failed: particle 7, step 12, \"\"overlap\"\"\",,,,,,\n"));
+    const nlohmann::json j = sweepJson("f.toml", vary, rows);
+    CHECK(j["runs"].size() == 2);
+    CHECK(j["runs"][0]["values"]["contact.rolling_limit"] == 0.5);
+    CHECK(j["vary"][0]["values"][1] == 2.5);
+    CHECK(j["runs"][0]["results"]["surface_fit.angle_deg"] == 24.25);
+    CHECK(j["runs"][1]["status"] == "failed");
+    CHECK(j["runs"][1]["message"] == rows[1].message);
+}
+
+TEST_CASE("a run folder: finished when summary.json is complete; else the log's last error")
+{
+    const fs::path dir = fs::temp_directory_path() / "orehold_sweep_folder";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const PlannedRun run = expandPlan({}, {4})[0];
+    std::ofstream(dir / "log.txt") << "settle: t = 0.1 s\nrun failed: blow-up at step 9\nstopped\n\n";
+    std::ofstream(dir / "summary.json") << "{\"results\": {\"particles\": 2";  // cut short
+    RunRecord r = readRunFolder(run, dir.string());
+    CHECK(r.status == RunStatus::missing);
+    CHECK(r.message == "run failed: blow-up at step 9");
+    std::ofstream(dir / "summary.json") << fakeSummary(20, false).dump();
+    r = readRunFolder(run, dir.string());
+    CHECK(r.status == RunStatus::expectation_failed);
+    CHECK(r.wall_s == 1.5);
+    std::ofstream(dir / "summary.json") << fakeSummary(20, true).dump();
+    CHECK(readRunFolder(run, dir.string()).status == RunStatus::ok);
+    CHECK(failureMessage("a\nb\n") == "b");
+    fs::remove_all(dir);
+}
