@@ -77,6 +77,12 @@ bash "$work/jobs.txt" || fail "the emitted commands failed"
 grep -q 'contact.friction_particle: value "95 deg" refused' "$work/bad.txt" || fail "bad --vary message: $(cat "$work/bad.txt")"
 [ -z "$(ls -A "$work/bad" 2> /dev/null)" ] || fail "a refused sweep left files"
 
+# A run that fails (a blow-up, exit 3) is recorded with its message; the other still runs.
+"$bin" sweep "$work/tiny.toml" --vary 'time_step.max_overlap=0.001,0.5' --out "$work/bu" --quiet; rc=$?
+[ $rc -eq 3 ] || fail "sweep with a blow-up exited $rc, expected 3"
+grep -q '^0.001,1,failed,3,[0-9.e-]*,"run failed: blow-up at step' "$work/bu/sweep.csv" || fail "blow-up row: $(cat "$work/bu/sweep.csv")"
+grep -q '^0.5,1,ok,0,' "$work/bu/sweep.csv" || fail "the run beside the blow-up: $(cat "$work/bu/sweep.csv")"
+
 # A failing expectation: exit 5 from run, with the value printed; the sweep records it.
 printf 'base = "tiny.toml"\n[[expect]]\nkey = "particles"\nmin = 41.0\n' > "$work/fail.toml"
 "$bin" run "$work/fail.toml" --out "$work/f" --quiet > "$work/f.txt"; rc=$?
