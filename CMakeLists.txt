@@ -93,6 +93,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_rolling.cpp
     tests/test_run.cpp
     tests/test_scenario_errors.cpp
+    tests/test_surface_fit.cpp
     tests/test_sweep.cpp
     tests/test_two_discs.cpp
   )

@@ -36,40 +36,77 @@ double surfaceHeight(const World& w, double x0, double x1, double column_m)
     return used ? sum / used : NAN;
 }
 
-SurfaceFit fitSurface(const World& w, double column_m, double trim)
+SurfaceFit fitLine(const std::vector<std::pair<double, double>>& pts)
 {
-    const Particles& p = w.particles();
-    double lo = INFINITY, hi = -INFINITY;
-    for (const Vec2& x : p.pos) lo = std::min(lo, x.x()), hi = std::max(hi, x.x());
-    const int n = std::max(1, int(std::ceil((hi - lo) / column_m)));
-    const std::vector<double> top = columnTops(p, lo, column_m, n);
     SurfaceFit fit;
-    const double a = lo + trim * (hi - lo), b = hi - trim * (hi - lo);
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    std::vector<std::pair<double, double>> pts;
-    for (int k = 0; k < n; ++k) {
-        const double x = lo + (k + 0.5) * column_m;
-        if (!std::isfinite(top[k]) || x < a || x > b) continue;
-        pts.emplace_back(x, top[k]);
-        sx += x, sy += top[k], sxx += x * x, sxy += x * top[k];
-    }
-    const double m = double(pts.size());
     fit.columns = int(pts.size());
-    fit.x0_m = a, fit.x1_m = b;
-    // Fewer than 3 columns: the heap has run out (plain discs flow away almost entirely); what
+    // Fewer than 3 points: the heap has run out (plain discs flow away almost entirely); what
     // is left lies flat on the floor.
     if (pts.size() < 3) {
         fit.angle_deg = 0.0;
         return fit;
     }
-    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-    const double icpt = (sy - slope * sx) / m;
-    double ss = 0;
-    for (const auto& [x, y] : pts) ss += (y - icpt - slope * x) * (y - icpt - slope * x);
-    const double se_slope = std::sqrt(ss / (m - 2) / (sxx - sx * sx / m));
+    const double m = double(pts.size());
+    double sx = 0, sy = 0;
+    for (const auto& [x, y] : pts) sx += x, sy += y;
+    const double mx = sx / m, my = sy / m;
+    double sxx = 0, sxy = 0, syy = 0;  // about the means: no cancellation at large offsets
+    for (const auto& [x, y] : pts) sxx += (x - mx) * (x - mx), sxy += (x - mx) * (y - my), syy += (y - my) * (y - my);
+    const double slope = sxy / sxx;
+    const double ss = std::max(0.0, syy - slope * sxy);  // residual sum of squares
+    const double se_slope = std::sqrt(ss / (m - 2) / sxx);
     fit.angle_deg = -std::atan(slope) * 180.0 / M_PI;
     fit.angle_se_deg = se_slope / (1.0 + slope * slope) * 180.0 / M_PI;
     fit.residual_m = std::sqrt(ss / m);
+    fit.r_squared = syy > 0 ? 1.0 - ss / syy : NAN;
+    return fit;
+}
+
+namespace {
+
+/// The heap's extent in x, and the flank: that extent less `trim` of it at each end.
+struct Flank {
+    double lo = INFINITY, hi = -INFINITY, a = NAN, b = NAN;
+};
+
+Flank flankOf(const Particles& p, double trim)
+{
+    Flank f;
+    for (const Vec2& x : p.pos) f.lo = std::min(f.lo, x.x()), f.hi = std::max(f.hi, x.x());
+    f.a = f.lo + trim * (f.hi - f.lo), f.b = f.hi - trim * (f.hi - f.lo);
+    return f;
+}
+
+} // namespace
+
+SurfaceFit fitSurface(const Particles& p, double column_m, double trim)
+{
+    const Flank f = flankOf(p, trim);
+    const int n = std::max(1, int(std::ceil((f.hi - f.lo) / column_m)));
+    const std::vector<double> top = columnTops(p, f.lo, column_m, n);
+    std::vector<std::pair<double, double>> pts;
+    for (int k = 0; k < n; ++k) {
+        const double x = f.lo + (k + 0.5) * column_m;
+        if (std::isfinite(top[k]) && x >= f.a && x <= f.b) pts.emplace_back(x, top[k]);
+    }
+    SurfaceFit fit = fitLine(pts);
+    fit.x0_m = f.a, fit.x1_m = f.b;
+    return fit;
+}
+
+SurfaceFit fitSurfaceSampled(const Particles& p, double diameter_m, double trim)
+{
+    const Flank f = flankOf(p, trim);
+    std::vector<std::pair<double, double>> pts;
+    for (int k = 0; f.a + k * diameter_m <= f.b; ++k) {
+        const double x = f.a + k * diameter_m;
+        double top = -INFINITY;
+        for (size_t i = 0; i < p.size(); ++i)
+            if (std::abs(p.pos[i].x() - x) <= diameter_m) top = std::max(top, p.pos[i].y() + p.radius[i]);
+        if (std::isfinite(top)) pts.emplace_back(x, top);
+    }
+    SurfaceFit fit = fitLine(pts);
+    fit.x0_m = f.a, fit.x1_m = f.b;
     return fit;
 }
 

@@ -17,18 +17,28 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w);
 /// particle top in each column, between x0 and x1. NaN when no particle lies there.
 double surfaceHeight(const World& w, double x0, double x1, double column_m);
 
-/// A line fitted to the free surface of a heap: the top of each column (one largest diameter
-/// wide) between the first and last column holding particles, leaving out `trim` of that extent
-/// at each end (the crest at the wall and the toe). Least squares; the angle's standard error
-/// follows from the slope's. With fewer than 3 columns left the angle is 0 (a run-out heap).
+/// A least-squares line through points on the free surface of a heap. The angle's standard error
+/// follows from the slope's. With fewer than 3 points the angle is 0 (a run-out heap).
 struct SurfaceFit {
     double angle_deg = NAN;     ///< > 0: the surface falls towards +x
     double angle_se_deg = NAN;  ///< standard error of the fitted angle
-    double residual_m = NAN;    ///< rms distance of the column tops from the line
-    int columns = 0;            ///< columns used in the fit
+    double residual_m = NAN;    ///< rms distance of the points from the line
+    double r_squared = NAN;     ///< share of the points' height variance the line explains
+    int columns = 0;            ///< points used in the fit
     double x0_m = NAN, x1_m = NAN;
 };
 
-SurfaceFit fitSurface(const World& w, double column_m, double trim);
+/// The line through (x, y) points (x0_m, x1_m left unset).
+SurfaceFit fitLine(const std::vector<std::pair<double, double>>& pts);
+
+/// Column tops: the top of each column (one largest diameter wide) between the first and last
+/// column holding particles, leaving out `trim` of that extent at each end (the crest at the wall
+/// and the toe).
+SurfaceFit fitSurface(const Particles& p, double column_m, double trim);
+
+/// Sampled flank, as in the Lethe and Ai et al. (2011) sandpile comparisons: at abscissae one
+/// diameter apart over the same trimmed extent, the highest particle top among the particles
+/// whose centre lies within one diameter of it.
+SurfaceFit fitSurfaceSampled(const Particles& p, double diameter_m, double trim);
 
 } // namespace oh

@@ -14,6 +14,12 @@ namespace {
 
 std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
 
+nlohmann::json fitJson(const SurfaceFit& f, const char* method)
+{
+    return {{"angle_deg", f.angle_deg}, {"angle_se_deg", f.angle_se_deg}, {"residual_m", f.residual_m},
+            {"r_squared", f.r_squared}, {"columns", f.columns}, {"x_range_m", {f.x0_m, f.x1_m}}, {"method", method}};
+}
+
 } // namespace
 
 void Runner::writeFrame()
@@ -77,8 +83,8 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     double x0 = INFINITY, x1 = -INFINITY;
     for (const WallState& s : w.wallStates())
         if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
-    const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
-    const SurfaceFit fit = fitSurface(w, 2.0 * largestRadius(sc_.sizes), 0.15);
+    const double diameter = 2.0 * largestRadius(sc_.sizes);
+    const double surface = surfaceHeight(w, x0, x1, diameter);
     nlohmann::json results = {
         {"particles", w.particles().size()},
         {"removed_particles", clock_.removed_particles},
@@ -89,11 +95,12 @@ std::vector<ExpectOutcome> Runner::writeResults() const
         {"walls", walls},
         {"force_balance", weight > 0 ? wall_force.dot(w.gravity().normalized()) / weight : 0.0},
         {"kinetic_energy_j_m", w.kineticEnergy()},
-        {"surface_fit", {{"angle_deg", fit.angle_deg}, {"angle_se_deg", fit.angle_se_deg},
-                         {"residual_m", fit.residual_m}, {"columns", fit.columns},
-                         {"x_range_m", {fit.x0_m, fit.x1_m}},
-                         {"method", "line through column tops (one largest diameter wide), 15 % of the "
-                                    "heap's extent left out at each end"}}},
+        {"surface_fit", fitJson(fitSurface(w.particles(), diameter, 0.15),
+                                "line through column tops (one largest diameter wide), 15 % of the "
+                                "heap's extent left out at each end")},
+        {"surface_sampled", fitJson(fitSurfaceSampled(w.particles(), diameter, 0.15),
+                                    "line through the highest particle top within one largest diameter of "
+                                    "abscissae one diameter apart (Lethe, Ai et al. 2011), same extent")},
         {"window_s", sc_.sensors.window_s},
     };
     nlohmann::json timings = {
