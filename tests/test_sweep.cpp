@@ -81,7 +81,7 @@ TEST_CASE("the plan: every combination times the seeds, first --vary slowest, on
 TEST_CASE("bad --vary keys and values are refused before anything runs, naming the key")
 {
     const auto refuse = [](const std::vector<Vary>& vary) {
-        return errorOf([&] { validatePlan(kSmallBox, vary, expandPlan(vary, {1})); });
+        return errorOf([&] { validatePlan(kSmallBox, expandPlan(vary, {1})); });
     };
     CHECK(contains(refuse({{"contact.frictionz", {"0.5"}}}), "contact.frictionz: unknown key"));
     const std::string bad = refuse({{"contact.friction_particle", {"\"20 deg\"", "\"95 deg\""}}});
@@ -89,9 +89,13 @@ TEST_CASE("bad --vary keys and values are refused before anything runs, naming t
     CHECK(contains(bad, "(allowed: [0, 90) deg)"));
     CHECK(contains(refuse({{"contact.slip_reset", {"spring"}}}), "--vary contact.slip_reset: value spring refused"));
     // Each value alone is fine; one pair of them is not.
-    const std::string combo = refuse({{"particles.radius_min", {"\"3 mm\"", "\"4.5 mm\""}}, {"particles.radius_max", {"\"4 mm\"", "\"5 mm\""}}});
-    CHECK(contains(combo, "the combination particles.radius_min=\"4.5 mm\" particles.radius_max=\"4 mm\" is refused"));
-    CHECK(contains(combo, "radius_max: is smaller than radius_min"));
+    const std::string pair = refuse({{"particles.radius_min", {"\"3 mm\"", "\"4.5 mm\""}}, {"particles.radius_max", {"\"4 mm\"", "\"5 mm\""}}});
+    CHECK(contains(pair, "--vary particles.radius_max: value \"4 mm\" refused (in particles.radius_min=\"4.5 mm\" particles.radius_max=\"4 mm\")"));
+    CHECK(contains(pair, "radius_max: is smaller than radius_min"));
+    // 200 discs do not fit a 30 mm box, 50 do: a value is judged with the others it runs with.
+    CHECK(contains(refuse({{"container.width", {"\"30 mm\""}}}),
+                   "--vary: the combination container.width=\"30 mm\" is refused: "));
+    CHECK(refuse({{"container.width", {"\"30 mm\""}}, {"particles.count", {"50"}}}) == "(no error)");
     CHECK(refuse({{"contact.rolling_limit", {"0.5", "2.5"}}}) == "(no error)");
 }
 

@@ -134,7 +134,7 @@ int sweepCommand(const SweepArgs& a)
     for (long long s = 1; s <= a.seeds; ++s) seeds.push_back(s);
     if (seeds.empty()) seeds.push_back(static_cast<long long>(base.seed));
     const std::vector<PlannedRun> plan = expandPlan(vary, seeds);
-    validatePlan(file, vary, plan);
+    validatePlan(file, plan);
     const std::string out = fs::absolute(a.out_dir.empty() ? fs::path("runs") / (fs::path(a.file).stem().string() + "_sweep")
                                                            : fs::path(a.out_dir)).lexically_normal().string();
     std::error_code ec;
@@ -169,7 +169,7 @@ int sweepCommand(const SweepArgs& a)
     writeTable(out, file, vary, rows);
     const int rc = sweepExitCode(rows);
     if (!a.quiet)
-        fmt::print("sweep: {} in {}/sweep.csv and sweep.json\n",
+        fmt::print("sweep: {}; the table: {}/sweep.csv and sweep.json\n",
                    rc == 0 ? "all runs ok" : rc == 130 ? "interrupted; run the same command again to continue"
                            : rc == kExpectationFailedExit ? "some runs missed an expectation" : "some runs failed or are missing",
                    out);

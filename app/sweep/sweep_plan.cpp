@@ -121,26 +121,25 @@ std::vector<std::string> runSets(const PlannedRun& r)
     return sets;
 }
 
-void validatePlan(const std::string& file, const std::vector<Vary>& vary, const std::vector<PlannedRun>& plan)
+void validatePlan(const std::string& file, const std::vector<PlannedRun>& plan)
 {
-    for (const Vary& v : vary)
-        for (const std::string& value : v.values) {
-            try {
-                loadScenario(file, {v.key + "=" + value});
-            } catch (const InputError& e) {
-                throw InputError(fmt::format("--vary {}: value {} refused: {}", v.key, value, e.what()));
-            }
-        }
-    if (vary.size() < 2) return;  // each combination is one value, checked above
     std::set<std::string> seen;
     for (const PlannedRun& r : plan) {
         std::vector<std::string> sets;
         for (const auto& kv : r.sets) sets.push_back(assignment(kv));
-        if (!seen.insert(fmt::format("{}", fmt::join(sets, " "))).second) continue;  // another seed of a checked one
+        const std::string combination = fmt::format("{}", fmt::join(sets, " "));
+        if (!seen.insert(combination).second) continue;  // another seed of a checked one
         try {
             loadScenario(file, sets);
         } catch (const InputError& e) {
-            throw InputError(fmt::format("--vary: the combination {} is refused: {}", fmt::join(sets, " "), e.what()));
+            // The loader names a --set key it refuses; a value may also be refused only together
+            // with the others (a width too small for the count), then the combination is named.
+            const std::string msg = e.what();
+            for (const auto& [key, value] : r.sets)
+                if (msg.find("(--set): " + key + ":") != std::string::npos)
+                    throw InputError(fmt::format("--vary {}: value {} refused{}: {}", key, value,
+                                                 r.sets.size() > 1 ? " (in " + combination + ")" : "", msg));
+            throw InputError(fmt::format("--vary: the combination {} is refused: {}", combination, msg));
         }
     }
 }

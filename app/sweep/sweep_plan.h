@@ -31,9 +31,10 @@ Vary parseVary(const std::string& option);
 /// the seeds. Refuses a key given twice, and `seed`.
 std::vector<PlannedRun> expandPlan(const std::vector<Vary>& vary, const std::vector<long long>& seeds);
 
-/// Loads the scenario once per value (an error names the key and value) and once per
-/// combination (errors that only a combination makes), as `orehold check` would. Throws InputError.
-void validatePlan(const std::string& file, const std::vector<Vary>& vary, const std::vector<PlannedRun>& plan);
+/// Loads the scenario once per combination, as `orehold check` would: a value is judged with the
+/// others it runs with. Throws InputError naming the key and value the loader refused, else
+/// the combination.
+void validatePlan(const std::string& file, const std::vector<PlannedRun>& plan);
 
 /// A --vary value as the table shows it: a TOML number, boolean or string as JSON ("20 deg"
 /// without its quotes), anything else (an array) as its text.
