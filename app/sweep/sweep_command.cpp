@@ -67,7 +67,7 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
     std::map<pid_t, std::pair<size_t, double>> running;  // pid -> row, start time
     size_t next = 0;
     int done = 0, failed = 0;
-    bool forwarded = false;
+    bool forwarded = false, ended = false;  // ended: a run ended since the last line
     const double t0 = now();
     double last_line = -1e9;
     const auto progress = [&](bool force) {
@@ -75,7 +75,7 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
         last_line = now();
         const double elapsed = now() - t0;
         const std::string eta = done > 0 ? clockText(elapsed / done * double(todo.size() - size_t(done))) : "?";
-        fmt::print(stderr, "{}sweep: {}/{} runs finished ({} skipped), {} failed, {} running, {} elapsed, ETA {}{}",
+        fmt::print(stderr, "{}sweep: {}/{} runs done ({} skipped), {} failed, {} running, {} elapsed, ETA {}{}",
                    tty ? "\r" : "", skipped + done, rows.size(), skipped, failed, running.size(), clockText(elapsed), eta,
                    tty ? "   " : "\n");
         std::fflush(stderr);
@@ -93,6 +93,8 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
             running[spawnLogged(childArgv(exe, file, r.run, dir), (fs::path(dir) / "log.txt").string())] = {
                 size_t(&r - rows.data()), now()};
         }
+        if (ended && !tty) progress(true);  // after the next runs started, so that "running" is right
+        ended = false;
         if (g_sweep_stop && running.empty()) break;
         pid_t pid = 0;
         int code = 0;
@@ -114,9 +116,9 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
         done += 1;
         failed += r.status == RunStatus::failed;
         writeTable(out, file, vary, rows);
-        progress(!tty);
+        ended = true;
     }
-    if (tty || done == 0) progress(true);  // without a terminal each finished run printed its line
+    if (tty || done == 0 || ended) progress(true);  // without a terminal each ended run printed its line
     if (tty && !a.quiet) fmt::print(stderr, "\n");
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
