@@ -60,9 +60,12 @@ wait $pid; rc=$?
 [ $rc -eq 130 ] || fail "interrupted sweep exited $rc, expected 130"
 grep -q ',interrupted,130,' "$work/int/sweep.csv" || fail "interrupted run not in the table: $(cat "$work/int/sweep.csv")"
 ls "$work"/int/*/checkpoint.bin > /dev/null || fail "no checkpoint in the interrupted run"
+# `orehold resume` reads the folder's scenario.toml, a fresh run would rewrite it: mark it.
+sed -i 's/^title = .*/title = "Tiny box, resumed"/' "$work"/int/*/scenario.toml
 "$bin" sweep "$work/tiny.toml" "${long[@]}" --jobs 1 --out "$work/int" 2> "$work/int.txt" || fail "continued sweep exited $?"
 grep -q "0 finished already, 1 to run" "$work/int.txt" || fail "continued sweep: $(cat "$work/int.txt")"
 grep -q '^2.5 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(cat "$work/int/sweep.csv")"
+grep -q '"title": "Tiny box, resumed"' "$work"/int/*/summary.json || fail "the interrupted run was not resumed from its checkpoint"
 
 # --emit writes the commands; run them as a batch system would, then --collect.
 "$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --out "$work/em" --emit "$work/jobs.txt" > /dev/null || fail "--emit exited $?"

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "errors.h"
+#include "sweep/sweep_jobs.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/sweep_table.h"
 
@@ -97,6 +98,16 @@ TEST_CASE("bad --vary keys and values are refused before anything runs, naming t
                    "--vary: the combination container.width=\"30 mm\" is refused: "));
     CHECK(refuse({{"container.width", {"\"30 mm\""}}, {"particles.count", {"50"}}}) == "(no error)");
     CHECK(refuse({{"contact.rolling_limit", {"0.5", "2.5"}}}) == "(no error)");
+}
+
+TEST_CASE("--emit: one shell line per run, every argument quoted")
+{
+    CHECK(shellLine({"/bin/orehold", "run", "it's.toml", "--set", "contact.slip_reset=\"spring\""}, "/r/a b") ==
+          "mkdir -p '/r/a b' && '/bin/orehold' 'run' 'it'\\''s.toml' '--set' 'contact.slip_reset=\"spring\"' > '/r/a b/log.txt' 2>&1");
+    const PlannedRun run = expandPlan({{"contact.rolling_limit", {"0.5"}}}, {2})[0];
+    CHECK(childArgv("/bin/orehold", "/s.toml", run, "/nonexistent/d") ==
+          std::vector<std::string>{"/bin/orehold", "run", "/s.toml", "--out", "/nonexistent/d", "--quiet", "--set",
+                                   "contact.rolling_limit=0.5", "--set", "seed=2"});
 }
 
 TEST_CASE("the table: varied values, seed, outcome, every scalar result, expectations")
