@@ -28,7 +28,8 @@ int main(int argc, char** argv)
     oh::SweepArgs sweep;
     CLI::App* sweep_cmd = app.add_subcommand("sweep", "run a scenario for every combination of values and seeds, and tabulate the results");
     sweep_cmd->add_option("file", sweep.file, "scenario (.toml)")->required()->check(CLI::ExistingFile);
-    sweep_cmd->add_option("--vary", sweep.vary, "key=v1,v2,... (TOML values, as for --set); repeat for more keys");
+    sweep_cmd->add_option("--vary", sweep.vary, "key=v1,v2,... (TOML values, as for --set); repeat for more keys")
+        ->allow_extra_args(false);  // one value per --vary, so that FILE may follow
     sweep_cmd->add_option("--seeds", sweep.seeds, "run seeds 1 to N of every combination (default: the scenario's seed)")
         ->check(CLI::Range(1, 1000000));
     sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: the number of cores)")->check(CLI::Range(1, 4096));

@@ -68,7 +68,7 @@ grep -q '^2.5 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(c
 grep -q '"title": "Tiny box, resumed"' "$work"/int/*/summary.json || fail "the interrupted run was not resumed from its checkpoint"
 
 # --emit writes the commands; run them as a batch system would, then --collect.
-"$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --out "$work/em" --emit "$work/jobs.txt" > /dev/null || fail "--emit exited $?"
+"$bin" sweep "${vary[@]}" "$work/tiny.toml" --seeds 2 --out "$work/em" --emit "$work/jobs.txt" > /dev/null || fail "--emit exited $?"
 [ "$(wc -l < "$work/jobs.txt")" -eq 4 ] || fail "jobs.txt: $(cat "$work/jobs.txt")"
 bash "$work/jobs.txt" || fail "the emitted commands failed"
 "$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --out "$work/em" --collect --quiet || fail "--collect exited $?"
