@@ -67,6 +67,16 @@ grep -q "0 finished already, 1 to run" "$work/int.txt" || fail "continued sweep:
 grep -q '^2.5 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(cat "$work/int/sweep.csv")"
 grep -q '"title": "Tiny box, resumed"' "$work"/int/*/summary.json || fail "the interrupted run was not resumed from its checkpoint"
 
+# The runs are the sweep's own build even when the binary is replaced mid-sweep (a rebuild).
+cp "$bin" "$work/orehold_copy"
+"$work/orehold_copy" sweep "$work/tiny.toml" --vary 'procedure.settle_max="0.6 s"' --vary 'procedure.settle_energy="0 J/m"' \
+  --seeds 2 --jobs 1 --out "$work/rb" --quiet &
+pid=$!
+sleep 0.3
+rm "$work/orehold_copy"; printf '#!/bin/sh\nexit 42\n' > "$work/orehold_copy"; chmod +x "$work/orehold_copy"
+wait $pid; rc=$?
+[ $rc -eq 0 ] || fail "sweep whose binary was replaced exited $rc: $(cat "$work/rb/sweep.csv")"
+
 # --emit writes the commands; run them as a batch system would, then --collect.
 "$bin" sweep "${vary[@]}" "$work/tiny.toml" --seeds 2 --out "$work/em" --emit "$work/jobs.txt" > /dev/null || fail "--emit exited $?"
 [ "$(wc -l < "$work/jobs.txt")" -eq 4 ] || fail "jobs.txt: $(cat "$work/jobs.txt")"

@@ -90,7 +90,7 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
             RunRecord& r = rows[todo[next++]];
             const std::string dir = (fs::path(out) / r.run.dir).string();
             fs::create_directories(dir);
-            running[spawnLogged(childArgv(exe, file, r.run, dir), (fs::path(dir) / "log.txt").string())] = {
+            running[spawnSelfLogged(childArgv(exe, file, r.run, dir), (fs::path(dir) / "log.txt").string())] = {
                 size_t(&r - rows.data()), now()};
         }
         if (ended && !tty) progress(true);  // after the next runs started, so that "running" is right
@@ -129,14 +129,17 @@ void runAll(const SweepArgs& a, const std::string& file, const std::string& out,
 int sweepCommand(const SweepArgs& a)
 {
     const std::string file = fs::absolute(a.file).lexically_normal().string();
-    const ScenarioDef base = loadScenario(file, {});
     std::vector<Vary> vary;
     for (const std::string& v : a.vary) vary.push_back(parseVary(v));
     std::vector<long long> seeds;
     for (long long s = 1; s <= a.seeds; ++s) seeds.push_back(s);
-    if (seeds.empty()) seeds.push_back(static_cast<long long>(base.seed));
-    const std::vector<PlannedRun> plan = expandPlan(vary, seeds);
+    std::vector<PlannedRun> plan = expandPlan(vary, seeds.empty() ? std::vector<long long>{0} : seeds);
     validatePlan(file, plan);
+    if (seeds.empty()) {  // the file's own seed (the file may be valid only with the varied values)
+        std::vector<std::string> sets = runSets(plan[0]);
+        sets.pop_back();  // the placeholder seed
+        plan = expandPlan(vary, {static_cast<long long>(loadScenario(file, sets).seed)});
+    }
     const std::string out = fs::absolute(a.out_dir.empty() ? fs::path("runs") / (fs::path(a.file).stem().string() + "_sweep")
                                                            : fs::path(a.out_dir)).lexically_normal().string();
     std::error_code ec;

@@ -24,7 +24,14 @@ std::string shellQuote(const std::string& s)
 
 } // namespace
 
-std::string selfExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+std::string selfExecutable()
+{
+    std::string path = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string deleted = " (deleted)";  // the kernel's mark after a rebuild replaced the file
+    if (path.size() > deleted.size() && path.compare(path.size() - deleted.size(), deleted.size(), deleted) == 0)
+        path.resize(path.size() - deleted.size());
+    return path;
+}
 
 std::vector<std::string> childArgv(const std::string& exe, const std::string& file, const PlannedRun& run,
                                    const std::string& dir)
@@ -42,7 +49,7 @@ std::string shellLine(const std::vector<std::string>& argv, const std::string& d
     return line + " > " + shellQuote((std::filesystem::path(dir) / "log.txt").string()) + " 2>&1";
 }
 
-pid_t spawnLogged(const std::vector<std::string>& argv, const std::string& log_path)
+pid_t spawnSelfLogged(const std::vector<std::string>& argv, const std::string& log_path)
 {
     const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot open ({})", log_path, std::strerror(errno)));
@@ -54,7 +61,7 @@ pid_t spawnLogged(const std::vector<std::string>& argv, const std::string& log_p
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     close(fd);
     if (rc != 0) throw std::runtime_error(fmt::format("cannot start {} ({})", argv[0], std::strerror(rc)));

@@ -9,7 +9,7 @@
 
 namespace oh {
 
-/// This program's own path (/proc/self/exe), so that the children are the same build.
+/// This program's own path, for the command lines (--emit) and the children's argv[0].
 std::string selfExecutable();
 
 /// The command that carries out `run` in `dir` (absolute paths).
@@ -19,8 +19,9 @@ std::vector<std::string> childArgv(const std::string& exe, const std::string& fi
 /// One shell line for --emit: makes the folder, runs, sends the output to its log.txt.
 std::string shellLine(const std::vector<std::string>& argv, const std::string& dir);
 
-/// Starts argv with stdout and stderr appended to log_path. Throws std::runtime_error.
-pid_t spawnLogged(const std::vector<std::string>& argv, const std::string& log_path);
+/// Starts this same program image (/proc/self/exe: still the sweep's build if the file has been
+/// rebuilt meanwhile) with argv, stdout and stderr appended to log_path. Throws std::runtime_error.
+pid_t spawnSelfLogged(const std::vector<std::string>& argv, const std::string& log_path);
 
 /// A child that has ended, without blocking: its pid and exit code (128 + signal if killed), or
 /// false when none has.
