@@ -13,6 +13,7 @@ enum ExitCode : int {
     exit_bad_input = 2,    ///< InputError: the user's file, flag or checkpoint is wrong
     exit_run_failed = 3,   ///< SimulationError: blow-up, non-finite state
     exit_output_failed = 4, ///< OutputError: a result file could not be written
+    exit_expectation_failed = 5, ///< the run finished, one of the scenario's [[expect]] failed
     exit_interrupted = 130, ///< SIGINT / SIGTERM: a checkpoint was written
 };
 

@@ -14,6 +14,12 @@ namespace {
 
 std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
 
+nlohmann::json fitJson(const SurfaceFit& f, const char* method)
+{
+    return {{"angle_deg", f.angle_deg}, {"angle_se_deg", f.angle_se_deg}, {"residual_m", f.residual_m},
+            {"r_squared", f.r_squared}, {"columns", f.columns}, {"x_range_m", {f.x0_m, f.x1_m}}, {"method", method}};
+}
+
 } // namespace
 
 void Runner::writeFrame()
@@ -39,7 +45,7 @@ void Runner::writeFrame()
     clock_.next_frame_s += sc_.output.frame_every_s;
 }
 
-void Runner::writeResults() const
+std::vector<ExpectOutcome> Runner::writeResults() const
 {
     const World& w = *world_;
     const std::string& dir = opt_.out_dir;
@@ -77,8 +83,8 @@ void Runner::writeResults() const
     double x0 = INFINITY, x1 = -INFINITY;
     for (const WallState& s : w.wallStates())
         if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
-    const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
-    const SurfaceFit fit = fitSurface(w, 2.0 * largestRadius(sc_.sizes), 0.15);
+    const double diameter = 2.0 * largestRadius(sc_.sizes);
+    const double surface = surfaceHeight(w, x0, x1, diameter);
     nlohmann::json results = {
         {"particles", w.particles().size()},
         {"removed_particles", clock_.removed_particles},
@@ -89,11 +95,12 @@ void Runner::writeResults() const
         {"walls", walls},
         {"force_balance", weight > 0 ? wall_force.dot(w.gravity().normalized()) / weight : 0.0},
         {"kinetic_energy_j_m", w.kineticEnergy()},
-        {"surface_fit", {{"angle_deg", fit.angle_deg}, {"angle_se_deg", fit.angle_se_deg},
-                         {"residual_m", fit.residual_m}, {"columns", fit.columns},
-                         {"x_range_m", {fit.x0_m, fit.x1_m}},
-                         {"method", "line through column tops (one largest diameter wide), 15 % of the "
-                                    "heap's extent left out at each end"}}},
+        {"surface_fit", fitJson(fitSurface(w.particles(), diameter, 0.15),
+                                "line through column tops (one largest diameter wide), 15 % of the "
+                                "heap's extent left out at each end")},
+        {"surface_sampled", fitJson(fitSurfaceSampled(w.particles(), diameter, 0.15),
+                                    "line through the highest particle top within one largest diameter of "
+                                    "abscissae one diameter apart (Lethe, Ai et al. 2011), same extent")},
         {"window_s", sc_.sensors.window_s},
     };
     nlohmann::json timings = {
@@ -110,13 +117,16 @@ void Runner::writeResults() const
                                          sc_.procedure.settle_min_s, sc_.procedure.settle_max_s)},
         {"events_start_s", clock_.t0_s},
     };
+    const std::vector<ExpectOutcome> expectations = checkExpectations(sc_.expect, results);
     nlohmann::json summary = {{"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
-                              {"timings", timings}, {"results", results}};
+                              {"timings", timings}, {"results", results},
+                              {"expectations", expectationsJson(expectations)}};
     writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");
     if (!opt_.quiet)
         fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
                    "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,
                    clock_.wall_seconds, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
+    return expectations;
 }
 
 } // namespace oh
