@@ -52,8 +52,10 @@ find_package(CLI11 REQUIRED)
 add_library(orehold_app STATIC
   app/commands.cpp
   app/run/derived.cpp
+  app/run/janssen.cpp
   app/run/progress.cpp
   app/run/run_checkpoint.cpp
+  app/run/run_figures.cpp
   app/run/run_outputs.cpp
   app/run/runner.cpp
   app/run/tilt_schedule.cpp

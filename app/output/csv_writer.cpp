@@ -1,5 +1,6 @@
 #include "csv_writer.h"
 
+#include <cstdlib>
 #include <fmt/format.h>
 #include <iterator>
 #include <stdexcept>
@@ -59,6 +60,19 @@ void CsvTable::addRow(const std::vector<double>& values)
     for (size_t k = 0; k < values.size(); ++k) fmt::format_to(out, k ? ",{:.17g}" : "{:.17g}", values[k]);
     body_ += '\n';
     ++rows_;
+}
+
+std::vector<std::vector<double>> CsvTable::columnValues() const
+{
+    std::vector<std::vector<double>> out(columns_.size());
+    const char* c = body_.c_str();
+    for (size_t r = 0; r < rows_; ++r)
+        for (size_t k = 0; k < columns_.size(); ++k) {
+            char* end = nullptr;
+            out[k].push_back(std::strtod(c, &end));
+            c = end + 1; // past the comma or the newline
+        }
+    return out;
 }
 
 std::string CsvTable::str() const

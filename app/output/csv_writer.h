@@ -24,6 +24,9 @@ public:
     /// Throws std::invalid_argument when the row's length is not the number of columns.
     void addRow(const std::vector<double>& values);
     size_t rowCount() const { return rows_; }
+    const std::vector<std::string>& columns() const { return columns_; }
+    /// The values read back, one vector per column (exact: they were written with 17 digits).
+    std::vector<std::vector<double>> columnValues() const;
     /// The header line and every row.
     std::string str() const;
     /// The rows alone, and putting them back (checkpoints carry the series written so far).

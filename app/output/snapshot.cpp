@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <cmath>
 #include <fmt/format.h>
 #include <functional>
 #include <limits>
-#include <memory>
-#include <ostream>
 
-#include "atomic_file.h"
+#include "cairo_files.h"
 #include "errors.h"
 
 namespace oh {
@@ -68,13 +65,8 @@ Field fieldOf(const World& w, const std::string& name)
         f.label = "radius (m)";
         value = [&](size_t i) { return p.radius[i]; };
     } else if (name == "force") {
-        // The load a particle carries: the sum of its contacts' normal forces (its net force is
-        // about zero at rest and says nothing).
-        std::vector<double> load(p.size(), 0.0);
-        for (const Contact& c : w.contacts().particle) load[c.i] += c.f_n, load[c.j] += c.f_n;
-        for (const Contact& c : w.contacts().wall) load[c.i] += c.f_n;
         f.label = "contact load (N/m)";
-        value = [load](size_t i) { return load[i]; };
+        value = [load = contactLoad(w)](size_t i) { return load[i]; };
     } else {
         throw InputError(fmt::format("snapshot.color_by: unknown field '{}' (allowed: speed, "
                                      "contact_count, locked, radius, force)", name));
@@ -240,42 +232,23 @@ void drawLegend(cairo_t* cr, const World& w, const Field& field, const Frame& f)
     cairo_show_text(cr, (hi + "   " + field.label).c_str());
 }
 
-struct CairoFree {
-    void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-    void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, CairoFree>;
-using Context = std::unique_ptr<cairo_t, CairoFree>;
-
-void check(cairo_status_t status, const std::string& path)
+void draw(cairo_t* cr, const World& w, const SnapshotDef& def, const Field& field, const Frame& f)
 {
-    if (status != CAIRO_STATUS_SUCCESS)
-        throw OutputError(
-            fmt::format("output file '{}': cairo: {}", path, cairo_status_to_string(status)));
-}
-
-void draw(cairo_surface_t* surface, const World& w, const SnapshotDef& def, const Field& field,
-          const Frame& f, const std::string& path)
-{
-    Context cr(cairo_create(surface));
-    cairo_set_source_rgb(cr.get(), 1, 1, 1);
-    cairo_paint(cr.get());
-    drawWalls(cr.get(), w, f);
-    drawParticles(cr.get(), w, field, f);
-    if (def.force_chains) drawForceChains(cr.get(), w, f);
-    drawLegend(cr.get(), w, field, f);
-    check(cairo_status(cr.get()), path);
-}
-
-/// Cairo's write callback onto the atomic writer's stream.
-cairo_status_t toStream(void* closure, const unsigned char* data, unsigned int length)
-{
-    auto& out = *static_cast<std::ostream*>(closure);
-    out.write(reinterpret_cast<const char*>(data), length);
-    return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+    drawWalls(cr, w, f);
+    drawParticles(cr, w, field, f);
+    if (def.force_chains) drawForceChains(cr, w, f);
+    drawLegend(cr, w, field, f);
 }
 
 } // namespace
+
+std::vector<double> contactLoad(const World& w)
+{
+    std::vector<double> load(w.particles().size(), 0.0);
+    for (const Contact& c : w.contacts().particle) load[c.i] += c.f_n, load[c.j] += c.f_n;
+    for (const Contact& c : w.contacts().wall) load[c.i] += c.f_n;
+    return load;
+}
 
 void renderSnapshot(const World& w, const SnapshotDef& def, const std::string& png_path,
                     const std::string& svg_path)
@@ -285,24 +258,8 @@ void renderSnapshot(const World& w, const SnapshotDef& def, const std::string& p
                                      def.width_px));
     const Field field = fieldOf(w, def.color_by);
     const Frame f = layout(w, def.width_px);
-    const int width = int(f.width), height = int(f.height);
-
-    if (!png_path.empty()) {
-        Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
-        check(cairo_surface_status(s.get()), png_path);
-        draw(s.get(), w, def, field, f, png_path);
-        writeFileAtomically(png_path, [&](std::ostream& out) {
-            check(cairo_surface_write_to_png_stream(s.get(), toStream, &out), png_path);
-        });
-    }
-    if (!svg_path.empty()) {
-        writeFileAtomically(svg_path, [&](std::ostream& out) {
-            Surface s(cairo_svg_surface_create_for_stream(toStream, &out, width, height));
-            draw(s.get(), w, def, field, f, svg_path);
-            cairo_surface_finish(s.get()); // flushes the SVG to the stream
-            check(cairo_surface_status(s.get()), svg_path);
-        });
-    }
+    writeCairoPicture(int(f.width), int(f.height), [&](cairo_t* cr) { draw(cr, w, def, field, f); },
+                      png_path, svg_path);
 }
 
 } // namespace oh

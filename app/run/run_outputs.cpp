@@ -5,6 +5,8 @@
 #include "atomic_file.h"
 #include "csv_writer.h"
 #include "run/derived.h"
+#include "run/run_figures.h"
+#include "run_page.h"
 #include "run/runner.h"
 #include "snapshot.h"
 #include "vtk_writer.h"
@@ -14,11 +16,36 @@ namespace {
 
 std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
 
+/// The page's frame `index` and the index file that makes it the last one.
+void writePageFrame(const std::string& dir, const World& w, int index)
+{
+    std::filesystem::create_directories(inDir(dir, "frames"));
+    writeFileAtomically(inDir(dir, pageFramePath(index)), pageFrameJs(w, index));
+    writeFileAtomically(inDir(dir, "frames/index.js"), pageFrameIndexJs(index + 1));
+}
+
+/// run.js: summary.json and the series for the page (the rows as numbers).
+std::string runDataJs(const nlohmann::json& summary, const CsvTable& series)
+{
+    nlohmann::json rows = nlohmann::json::array();
+    const std::vector<std::vector<double>> v = series.columnValues();
+    for (size_t r = 0; r < series.rowCount(); ++r) {
+        nlohmann::json row = nlohmann::json::array();
+        for (const std::vector<double>& c : v) row.push_back(c[r]);
+        rows.push_back(std::move(row));
+    }
+    const nlohmann::json data = {{"summary", summary}, {"series", {{"columns", series.columns()}, {"rows", rows}}}};
+    return "OREHOLD.run(" + data.dump() + ");\n";
+}
+
 } // namespace
+
+void Runner::writePage() const { writeFileAtomically(inDir(opt_.out_dir, "index.html"), runPageHtml()); }
 
 void Runner::writeFrame()
 {
     const World& w = *world_;
+    writePageFrame(opt_.out_dir, w, clock_.frames);
     const std::string stem = fmt::format("frame_{:05d}", clock_.frames);
     if (sc_.output.vtk) {
         std::filesystem::create_directories(inDir(opt_.out_dir, "frames"));
@@ -79,13 +106,20 @@ void Runner::writeResults() const
         if (s.active) x0 = std::min({x0, s.a.x(), s.b.x()}), x1 = std::max({x1, s.a.x(), s.b.x()});
     const double surface = surfaceHeight(w, x0, x1, 2.0 * largestRadius(sc_.sizes));
     const SurfaceFit fit = fitSurface(w, 2.0 * largestRadius(sc_.sizes), 0.15);
+    const double bulk_density = w.totalMass() / ((x1 - x0) * surface * sc_.sensors.walls.thickness_m);
+    const std::optional<JanssenBox> janssen = runJanssen(sc_, w, bulk_density, surface);
+    if (sc_.output.pictures) {
+        renderCharts(pressureHeading(sc_, w, *sensors_, janssen), pressurePanels(sc_, w, *sensors_, janssen, surface),
+                     2, inDir(dir, "pressure.png"), inDir(dir, "pressure.svg"));
+        renderCharts(sc_.title + ": time series", seriesPanels(series_), 3, inDir(dir, "series.png"), "");
+    }
     nlohmann::json results = {
         {"particles", w.particles().size()},
         {"removed_particles", clock_.removed_particles},
         {"total_mass_kg_m", w.totalMass()},
         {"weight_n_m", weight},
         {"surface_height_m", surface},
-        {"bulk_density_kg_m3", w.totalMass() / ((x1 - x0) * surface * sc_.sensors.walls.thickness_m)},
+        {"bulk_density_kg_m3", bulk_density},
         {"walls", walls},
         {"force_balance", weight > 0 ? wall_force.dot(w.gravity().normalized()) / weight : 0.0},
         {"kinetic_energy_j_m", w.kineticEnergy()},
@@ -96,6 +130,9 @@ void Runner::writeResults() const
                                     "heap's extent left out at each end"}}},
         {"window_s", sc_.sensors.window_s},
     };
+    if (janssen)
+        results["janssen"] = {{"k0", janssen->k0}, {"c1_per_m", janssen->c1_per_m},
+                              {"unit_weight_n_m3", janssen->unit_weight_n_m3}, {"bottom_pa", janssen->bottomPa()}};
     nlohmann::json timings = {
         {"wall_seconds", clock_.wall_seconds},
         {"steps", clock_.steps_run},
@@ -113,6 +150,9 @@ void Runner::writeResults() const
     nlohmann::json summary = {{"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
                               {"timings", timings}, {"results", results}};
     writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");
+    writePageFrame(dir, w, clock_.frames); // the final state, after the periodic frames
+    writeFileAtomically(inDir(dir, "run.js"), runDataJs(summary, series_));
+    writePage();
     if (!opt_.quiet)
         fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
                    "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,

@@ -55,6 +55,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
         std::error_code ec;
         std::filesystem::create_directories(opt_.out_dir, ec);
         if (ec) throw InputError(fmt::format("--out {}: cannot create the run folder ({})", opt_.out_dir, ec.message()));
+        writePage(); // to watch the frames come in (reload), before run.js is written at the end
         sampleSeries();
     } else {
         readCheckpoint();

@@ -67,6 +67,7 @@ private:
     void removeSunkParticles();
     void sampleSeries();
     void writeFrame();
+    void writePage() const;
     void writeCheckpoint() const;
     void readCheckpoint();
     void writeResults() const;
