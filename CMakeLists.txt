@@ -88,6 +88,8 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_polygons.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
+    tests/test_run_figures.cpp
+    tests/test_run_page.cpp
     tests/test_scenario_errors.cpp
     tests/test_two_discs.cpp
   )

@@ -2,7 +2,9 @@
 // final state as an uninterrupted one.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -46,11 +48,27 @@ int runTo(const fs::path& dir, double stop_at, const std::vector<std::string>& s
 TEST_CASE("a run leaves its files, and its summary closes the force balance")
 {
     const fs::path dir = freshDir("orehold_run_files");
-    REQUIRE(runTo(dir, INFINITY) == 0);
+    REQUIRE(runTo(dir, INFINITY, {"output.pictures=true"}) == 0);
     for (const char* f : {"summary.json", "walls.csv", "series.csv", "particles.csv", "final_particles.vtp",
-                          "final_contacts.vtp", "particles.pvd", "frames/frame_00000_particles.vtp"})
+                          "final_contacts.vtp", "particles.pvd", "frames/frame_00000_particles.vtp", "final.png",
+                          "pressure.png", "pressure.svg", "series.png", "index.html", "run.js", "frames/index.js"})
         CHECK_MESSAGE(fs::exists(dir / f), f);
     const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
+    // The page's frames: one per periodic frame, then the final state.
+    int vtk_frames = 0;
+    for (const auto& e : fs::directory_iterator(dir / "frames"))
+        vtk_frames += e.path().string().find("_particles.vtp") != std::string::npos;
+    CHECK(slurp(dir / "frames/index.js") == fmt::format("OREHOLD.frameIndex({});\n", vtk_frames + 1));
+    for (int k = 0; k <= vtk_frames; ++k)
+        CHECK(fs::exists(dir / fmt::format("frames/frame_{:05d}.js", k)));
+    CHECK(slurp(dir / "run.js").rfind("OREHOLD.run({", 0) == 0);
+    // Janssen's bottom pressure from the summary's own numbers (a box: Janssen applies).
+    const auto& r = s["results"];
+    const double a = r["janssen"]["c1_per_m"].get<double>() * r["janssen"]["k0"].get<double>();
+    const double gamma = r["bulk_density_kg_m3"].get<double>() * s["scenario"]["gravity_m_s2"].get<double>();
+    CHECK(r["janssen"]["unit_weight_n_m3"].get<double>() == doctest::Approx(gamma));
+    CHECK(r["janssen"]["bottom_pa"].get<double>() ==
+          doctest::Approx(gamma / a * (1 - std::exp(-a * r["surface_height_m"].get<double>()))).epsilon(1e-12));
     CHECK(s["results"]["particles"] == 200);
     CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
