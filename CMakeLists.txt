@@ -98,17 +98,22 @@ if(OREHOLD_BUILD_TESTS)
   include(${doctest_DIR}/doctest.cmake)
   doctest_discover_tests(orehold_tests)
 
-  # Read-back with VTK's own reader. The python3 first on PATH (e.g. pyenv) may lack VTK while
-  # Debian's has python3-vtk9: take the first that imports it; without one the test fails.
-  set(OREHOLD_VTK_PYTHON /usr/bin/python3)
+  # The python3 first on PATH (e.g. pyenv) may lack the modules a test needs while Debian's has
+  # them (python3-vtk9, python3-matplotlib): take the first that imports them; without one the
+  # test fails.
   find_program(_orehold_path_python python3)
-  foreach(py ${_orehold_path_python} /usr/bin/python3)
-    execute_process(COMMAND ${py} -c "import vtkmodules.vtkIOXML, numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
-    if(_rc EQUAL 0)
-      set(OREHOLD_VTK_PYTHON ${py})
-      break()
-    endif()
-  endforeach()
+  function(orehold_python_with var imports)
+    set(${var} /usr/bin/python3 PARENT_SCOPE)
+    foreach(py ${_orehold_path_python} /usr/bin/python3)
+      execute_process(COMMAND ${py} -c "import ${imports}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(${var} ${py} PARENT_SCOPE)
+        return()
+      endif()
+    endforeach()
+  endfunction()
+  orehold_python_with(OREHOLD_VTK_PYTHON "vtkmodules.vtkIOXML, numpy")
+  orehold_python_with(OREHOLD_PLOT_PYTHON "matplotlib.image, numpy")
   add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
@@ -116,4 +121,9 @@ if(OREHOLD_BUILD_TESTS)
   add_test(NAME vtk_readback
            COMMAND ${OREHOLD_VTK_PYTHON} ${PROJECT_SOURCE_DIR}/tests/vtk_readback.py
                    $<TARGET_FILE:write_sample_outputs> ${CMAKE_BINARY_DIR}/vtk_readback)
+  # The run page in headless chromium (skipped, exit 77, where chromium is missing).
+  add_test(NAME page_in_browser
+           COMMAND ${OREHOLD_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/tests/page_test.py $<TARGET_FILE:orehold>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/page_test)
+  set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
