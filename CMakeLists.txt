@@ -60,13 +60,15 @@ add_library(orehold_app STATIC
   app/run/runner.cpp
   app/run/tilt_schedule.cpp
   app/scenario/scenario.cpp
+  app/serve/file_server.cpp
   app/scenario/scenario_build.cpp
   app/scenario/scenario_json.cpp
   app/scenario/toml_reader.cpp
   app/scenario/units.cpp
 )
 target_include_directories(orehold_app PUBLIC app)
-target_link_libraries(orehold_app PUBLIC orehold_core orehold_output tomlplusplus::tomlplusplus
+find_package(Threads REQUIRED)
+target_link_libraries(orehold_app PUBLIC orehold_core orehold_output Threads::Threads tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(orehold app/main.cpp)
@@ -83,6 +85,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_box.cpp
     tests/test_contact_law.cpp
     tests/test_disc_on_wall.cpp
+    tests/test_file_server.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
     tests/test_polygons.cpp

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "run/derived.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
+#include "serve/file_server.h"
 
 namespace oh {
 namespace {
@@ -47,6 +49,11 @@ int runCommand(const RunArgs& a)
     const std::string copy = (std::filesystem::path(opt.out_dir) / "scenario.toml").string();
     writeFileAtomically(copy, "# " + a.file + " as run (base files merged, --set applied)\n" + resolved);
     Runner runner(loadScenario(copy, {}), opt);
+    std::unique_ptr<FileServer> server;
+    if (a.serve_port >= 0) {
+        server = std::make_unique<FileServer>(opt.out_dir, a.serve_port);
+        fmt::print(stderr, "serving {} at http://127.0.0.1:{}/ while the run goes on\n", opt.out_dir, server->port());
+    }
     installSignalHandlers();
     return runner.run();
 }

@@ -13,6 +13,7 @@ struct RunArgs {
     long long seed = -1;
     double stop_at_s = -1;
     bool quiet = false;
+    int serve_port = -1; ///< >= 0: serve the run folder on 127.0.0.1 at this port while it runs (0: any free one)
 };
 
 int runCommand(const RunArgs& args);

@@ -18,6 +18,9 @@ int main(int argc, char** argv)
     run_cmd->add_option("--seed", run.seed, "random seed (overrides the file's)")->check(CLI::NonNegativeNumber);
     run_cmd->add_option("--stop-at", run.stop_at_s, "stop as on Ctrl-C at this simulated time, s (testing)");
     run_cmd->add_flag("--quiet", run.quiet, "no progress output");
+    run_cmd->add_option("--serve", run.serve_port, "serve the run folder's index.html on 127.0.0.1:PORT while it runs "
+                        "(default 8765; 0: any free port)")
+        ->expected(0, 1)->default_str("8765");
 
     std::string check_file;
     std::vector<std::string> check_sets;

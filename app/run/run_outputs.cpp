@@ -24,7 +24,7 @@ void writePageFrame(const std::string& dir, const World& w, int index)
     writeFileAtomically(inDir(dir, "frames/index.js"), pageFrameIndexJs(index + 1));
 }
 
-/// run.js: summary.json and the series for the page (the rows as numbers).
+/// run.js: summary.json (null while the run goes on) and the series so far (the rows as numbers).
 std::string runDataJs(const nlohmann::json& summary, const CsvTable& series)
 {
     nlohmann::json rows = nlohmann::json::array();
@@ -46,6 +46,7 @@ void Runner::writeFrame()
 {
     const World& w = *world_;
     writePageFrame(opt_.out_dir, w, clock_.frames);
+    writeFileAtomically(inDir(opt_.out_dir, "run.js"), runDataJs(nullptr, series_)); // the series so far
     const std::string stem = fmt::format("frame_{:05d}", clock_.frames);
     if (sc_.output.vtk) {
         std::filesystem::create_directories(inDir(opt_.out_dir, "frames"));
