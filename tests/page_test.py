@@ -1,6 +1,7 @@
 """The run page in a real browser: Debian's chromium, headless, loads a short run's index.html
 from file:// and the test reads the DOM it builds (title, key numbers against summary.json, the
-frame the slider shows) and a screenshot (not blank, the playback drawn in colour).
+frame the slider shows) and a screenshot (not blank, the playback drawn in colour); then the same
+page served by `orehold run --serve` while a run goes on.
 
 usage: page_test.py OREHOLD_BINARY SOURCE_DIR WORK_DIR
 Exits 77 (ctest: skipped) with a message when chromium is missing."""
@@ -11,6 +12,8 @@ import re
 import shutil
 import subprocess
 import sys
+import urllib.error
+import urllib.request
 
 import matplotlib.image
 import numpy as np
@@ -117,8 +120,13 @@ def main():
         check(abs(t - frame_time(run, k)) <= 1e-4 * max(1.0, abs(t)), f"frame {k}'s time {t} s is its file's")
         check(dom.by_id["status"]["text"].strip() == "", "no error on the page")
 
-    shot = os.path.join(work, "page.png")
-    chromium(["--window-size=1300,1400", f"--screenshot={shot}", f"{url}#frame={frames - 1}"], work)
+    screenshot(f"{url}#frame={frames - 1}", os.path.join(work, "page.png"), work)
+    served(binary, source, work)
+    return 0
+
+
+def screenshot(url, shot, work):
+    chromium(["--window-size=1300,1400", f"--screenshot={shot}", url], work)
     img = matplotlib.image.imread(shot)[..., :3]
     check(img.shape[0] >= 1000 and img.shape[1] >= 1000, f"screenshot {img.shape[1]} x {img.shape[0]} px")
     not_white = float(np.mean(np.any(img < 0.9, axis=2)))
@@ -127,7 +135,45 @@ def main():
     saturated = float(np.mean(img.max(axis=2) - img.min(axis=2) > 0.3))
     check(saturated > 0.005, f"the playback is drawn in colour: {100 * saturated:.1f} % saturated pixels")
     print("screenshot:", shot)
-    return 0
+
+
+def served(binary, source, work):
+    """The same page served by `orehold run --serve 0` during a run (about 15 s of it)."""
+    run = os.path.join(work, "served")
+    proc = subprocess.Popen([binary, "run", os.path.join(source, "scenarios/tutorial/small_box.toml"), "--quiet",
+                             "--serve", "0", "--set", 'procedure.run_after="2.5 s"', "--out", run],
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        line = proc.stderr.readline()
+        m = re.search(r"http://127\.0\.0\.1:(\d+)/", line)
+        check(m is not None, f"the run says where it serves: {line.strip()!r}")
+        base = f"http://127.0.0.1:{m.group(1)}/"
+        with urllib.request.urlopen(base) as r, open(os.path.join(run, "index.html"), "rb") as f:
+            check(r.status == 200 and r.read() == f.read(), "GET / answers index.html")
+        try:
+            urllib.request.urlopen(base + "no_such_file.js")
+            check(False, "a missing file is 404")
+        except urllib.error.HTTPError as e:
+            check(e.code == 404, f"a missing file is {e.code}")
+        dom = Dom(chromium(["--dump-dom", base + "#frame=0"], work))
+        check(proc.poll() is None, "the run was still going while the page loaded")
+        check("still going" in dom.by_id["status"]["text"], "the served page says the run is going")
+        count = int(dom.by_id["frame-count"]["text"])
+        check(count >= 1, f"the served page has {count} frames so far")
+        check(dom.by_id["frame-slider"]["attrs"].get("max") == str(count - 1), "its slider spans them")
+        shown = int(dom.by_id["frame-shown"]["text"])
+        check(0 <= shown < count, f"it shows frame {shown} (#frame=0, then the newest as they come)")
+        screenshot(base + "#frame=0", os.path.join(work, "served.png"), work)
+        check(proc.poll() is None, "the run was still going after the screenshot")
+        check(proc.wait(timeout=120) == 0, "the served run ends normally")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    try:
+        urllib.request.urlopen(base, timeout=5)
+        check(False, "the server stops with the run")
+    except urllib.error.URLError:
+        check(True, "the server stops with the run")
 
 
 if __name__ == "__main__":
