@@ -129,4 +129,6 @@ if(OREHOLD_BUILD_TESTS)
            COMMAND ${OREHOLD_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/tests/page_test.py $<TARGET_FILE:orehold>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/page_test)
   set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME runs_index COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/runs_index_test.py ${PROJECT_SOURCE_DIR}
+                                   ${CMAKE_BINARY_DIR}/runs_index_test)
 endif()
