@@ -61,12 +61,19 @@ TEST_CASE("page frame: every particle, polygon, wall and touching contact, to 6 
         }
         CHECK(f["walls"].size() == w.walls().size());
         CHECK(f["chains"].size() == 3 * touching(w.contacts().particle));
-        CHECK(f["wallChains"].size() == 4 * touching(w.contacts().wall));
+        CHECK(f["wallChains"].size() == 5 * touching(w.contacts().wall));
+        for (size_t k = 0; k < w.walls().size(); ++k) {
+            CHECK(f["walls"][k][0].get<double>() == doctest::Approx(w.wallStates()[k].a.x()).epsilon(1e-5));
+            CHECK(f["walls"][k][3].get<double>() == doctest::Approx(w.wallStates()[k].b.y()).epsilon(1e-5));
+            CHECK(f["walls"][k][4].get<int>() == int(w.wallStates()[k].active));
+        }
         CHECK(touching(w.contacts().particle) > 0);
-        double fn_sum = 0, fn_json = 0;
-        for (const Contact& c : w.contacts().wall) fn_sum += c.touching ? c.f_n : 0;
-        for (size_t k = 3; k < f["wallChains"].size(); k += 4) fn_json += f["wallChains"][k].get<double>();
-        CHECK(fn_json == doctest::Approx(fn_sum).epsilon(1e-5));
+        // The normal force on each wall, summed from the file, is the contacts' sum.
+        std::vector<double> fn_sum(w.walls().size(), 0.0), fn_json(w.walls().size(), 0.0);
+        for (const Contact& c : w.contacts().wall) fn_sum[c.j] += c.touching ? c.f_n : 0;
+        for (size_t k = 0; k < f["wallChains"].size(); k += 5)
+            fn_json[f["wallChains"][k + 1].get<size_t>()] += f["wallChains"][k + 4].get<double>();
+        for (size_t k = 0; k < w.walls().size(); ++k) CHECK(fn_json[k] == doctest::Approx(fn_sum[k]).epsilon(1e-5));
     }
 }
 

@@ -76,16 +76,16 @@ std::string pageFrameJs(const World& w, int index)
         }
         *out++ = ']';
     }
+    // Every wall, in the World's order (wall contacts refer to it), with 1 for active, 0 removed.
     fmt::format_to(out, "],\n\"walls\":[");
     first = true;
     for (const WallState& ws : w.wallStates()) {
-        if (!ws.active) continue;
         fmt::format_to(out, "{}[", first ? "" : ",");
         first = false;
         number(out, ws.a.x()), *out++ = ',', number(out, ws.a.y()), *out++ = ',';
-        number(out, ws.b.x()), *out++ = ',', number(out, ws.b.y()), *out++ = ']';
+        number(out, ws.b.x()), *out++ = ',', number(out, ws.b.y()), fmt::format_to(out, ",{}]", ws.active ? 1 : 0);
     }
-    // Touching contacts: particle pairs as i, j, f_n; wall contacts as i, contact x, y, f_n.
+    // Touching contacts: particle pairs as i, j, f_n; wall contacts as i, wall, contact x, y, f_n.
     fmt::format_to(out, "],\n\"chains\":[");
     first = true;
     for (const Contact& c : w.contacts().particle) {
@@ -98,7 +98,7 @@ std::string pageFrameJs(const World& w, int index)
     first = true;
     for (const Contact& c : w.contacts().wall) {
         if (!c.touching) continue;
-        fmt::format_to(out, "{}{},", first ? "" : ",", c.i);
+        fmt::format_to(out, "{}{},{},", first ? "" : ",", c.i, c.j);
         first = false;
         number(out, c.point.x()), *out++ = ',', number(out, c.point.y()), *out++ = ',', number(out, c.f_n);
     }

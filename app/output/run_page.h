@@ -15,8 +15,9 @@ namespace oh {
 const std::string& runPageHtml();
 
 /// The state the page plays back, as frames/frame_NNNNN.js: positions, radii and angles, the
-/// colour fields (speed m/s, contacts, load N/m, radius m, locked), polygon vertices, walls, and
-/// the touching contacts with their normal force N/m. 6 significant digits (1 um at 1 m).
+/// colour fields (speed m/s, contacts, load N/m, radius m, locked), polygon vertices, every wall
+/// (ends, active flag), and the touching contacts with their normal force N/m (pairs: i, j, f_n;
+/// wall contacts: i, wall, x, y, f_n). 6 significant digits (1 um at 1 m).
 std::string pageFrameJs(const World& w, int index);
 
 /// frames/index.js: how many frames there are (numbered 0 to count - 1).
