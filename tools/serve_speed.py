@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""The cost of `orehold run --serve`: runs a scenario alternately without and with the server,
+"""The cost of `orehold run --serve`: runs a scenario alternately without and with the server
+(in the order plain, served, served, plain, ... so that a drift in the machine's load cancels),
 the latter with a client that polls like the page does (run.js, frames/index.js and the newest
-frame every 2 s), and prints particle-steps/s from each run's summary.json and the median ratio.
+frame every 2 s), and prints particle-steps/s from each run's summary.json, the CPU seconds of
+the orehold process (server thread included; less sensitive to other load than wall time) and
+the median ratios.
 
 usage: tools/serve_speed.py [SCENARIO] [REPEATS] [--set key=value ...]
-default: scenarios/paper/static_box.toml with 600 discs and a frame every 0.1 s, 3 repeats."""
+default: scenarios/paper/static_box.toml with 600 discs and a frame every 0.1 s, 4 repeats."""
 import json
 import os
+import resource
 import re
 import statistics
 import subprocess
@@ -31,7 +35,14 @@ def poller(base, stop):
         stop.wait(2.0)
 
 
+def cpu_seconds():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run(scenario, sets, out, serve):
+    """particle-steps/s (summary.json) and the CPU seconds of the run."""
+    cpu0 = cpu_seconds()
     cmd = [os.path.join(ROOT, "build/orehold"), "run", scenario, "--quiet", "--out", out] + sum((["--set", s] for s in sets), [])
     if not serve:
         subprocess.run(cmd, check=True)
@@ -47,7 +58,7 @@ def run(scenario, sets, out, serve):
         if rc != 0:
             sys.exit(f"run failed ({rc})")
     with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)["timings"]["particle_steps_per_s"]
+        return json.load(f)["timings"]["particle_steps_per_s"], cpu_seconds() - cpu0
 
 
 def main():
@@ -58,18 +69,22 @@ def main():
         sets.append(args[k + 1])
         del args[k:k + 2]
     scenario = args[0] if args else os.path.join(ROOT, "scenarios/paper/static_box.toml")
-    repeats = int(args[1]) if len(args) > 1 else 3
+    repeats = int(args[1]) if len(args) > 1 else 4
     if not args and not sets:
         sets = ["particles.count=600", 'output.frame_every="0.1 s"']
-    ratios = []
+    speed, cpu = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(repeats):
-            plain = run(scenario, sets, os.path.join(tmp, f"plain{k}"), False)
-            served = run(scenario, sets, os.path.join(tmp, f"served{k}"), True)
-            ratios.append(served / plain)
-            print(f"repeat {k + 1}: without server {plain:.4g}, with server and polling client {served:.4g} "
-                  f"particle-steps/s, ratio {served / plain:.3f}", flush=True)
-    print(f"median ratio (served / plain): {statistics.median(ratios):.3f}")
+            order = (False, True) if k % 2 == 0 else (True, False)
+            got = {serve: run(scenario, sets, os.path.join(tmp, f"{k}_{serve}"), serve) for serve in order}
+            (plain, plain_cpu), (served, served_cpu) = got[False], got[True]
+            speed.append(served / plain)
+            cpu.append(served_cpu / plain_cpu)
+            print(f"repeat {k + 1}: without server {plain:.4g} particle-steps/s, {plain_cpu:.2f} s CPU; with server "
+                  f"and polling client {served:.4g}, {served_cpu:.2f} s CPU; speed ratio {served / plain:.3f}, "
+                  f"CPU ratio {served_cpu / plain_cpu:.3f}", flush=True)
+    print(f"median speed ratio (served / plain): {statistics.median(speed):.3f}; "
+          f"median CPU ratio: {statistics.median(cpu):.3f}")
 
 
 if __name__ == "__main__":

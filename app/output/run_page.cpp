@@ -86,22 +86,19 @@ std::string pageFrameJs(const World& w, int index)
         number(out, ws.b.x()), *out++ = ',', number(out, ws.b.y()), fmt::format_to(out, ",{}]", ws.active ? 1 : 0);
     }
     // Touching contacts: particle pairs as i, j, f_n; wall contacts as i, wall, contact x, y, f_n.
-    fmt::format_to(out, "],\n\"chains\":[");
-    first = true;
-    for (const Contact& c : w.contacts().particle) {
-        if (!c.touching) continue;
-        fmt::format_to(out, "{}{},{},", first ? "" : ",", c.i, c.j);
-        first = false;
-        number(out, c.f_n);
-    }
-    fmt::format_to(out, "],\n\"wallChains\":[");
-    first = true;
-    for (const Contact& c : w.contacts().wall) {
-        if (!c.touching) continue;
-        fmt::format_to(out, "{}{},{},", first ? "" : ",", c.i, c.j);
-        first = false;
-        number(out, c.point.x()), *out++ = ',', number(out, c.point.y()), *out++ = ',', number(out, c.f_n);
-    }
+    const auto touching = [&](const char* key, const std::vector<Contact>& list, bool with_point) {
+        fmt::format_to(out, "],\n\"{}\":[", key);
+        bool none_yet = true;
+        for (const Contact& c : list) {
+            if (!c.touching) continue;
+            fmt::format_to(out, "{}{},{},", none_yet ? "" : ",", c.i, c.j);
+            none_yet = false;
+            if (with_point) number(out, c.point.x()), *out++ = ',', number(out, c.point.y()), *out++ = ',';
+            number(out, c.f_n);
+        }
+    };
+    touching("chains", w.contacts().particle, false);
+    touching("wallChains", w.contacts().wall, true);
     fmt::format_to(out, "]}});\n");
     return s;
 }
