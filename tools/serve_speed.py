@@ -3,8 +3,8 @@
 (in the order plain, served, served, plain, ... so that a drift in the machine's load cancels),
 the latter with a client that polls like the page does (run.js, frames/index.js and the newest
 frame every 2 s), and prints particle-steps/s from each run's summary.json, the CPU seconds of
-the orehold process (server thread included; less sensitive to other load than wall time) and
-the median ratios.
+the orehold process (server thread included; less sensitive to other load than wall time), the
+server thread's own CPU time (from /proc, sampled every 0.25 s) and the median ratios.
 
 usage: tools/serve_speed.py [SCENARIO] [REPEATS] [--set key=value ...]
 default: scenarios/paper/static_box.toml with 600 discs and a frame every 0.1 s, 4 repeats."""
@@ -23,16 +23,35 @@ import urllib.request
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def poller(base, stop):
+def thread_cpu(pid):
+    """{thread id: CPU seconds (user + system)} of a running process, from /proc."""
+    out, tick = {}, os.sysconf("SC_CLK_TCK")
+    for tid in os.listdir(f"/proc/{pid}/task"):
+        with open(f"/proc/{pid}/task/{tid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        out[int(tid)] = (int(fields[11]) + int(fields[12])) / tick  # utime, stime
+    return out
+
+
+def poller(base, pid, stop, cpu):
+    """Fetches like the page every 2 s; samples the threads' CPU time every 0.25 s (the last
+    sample before the process ends is kept in cpu)."""
+    k = 0
     while not stop.is_set():
         try:
-            urllib.request.urlopen(base + "run.js").read()
-            index = urllib.request.urlopen(base + "frames/index.js").read().decode()
-            n = int(re.search(r"\((\d+)\)", index).group(1))
-            urllib.request.urlopen(base + f"frames/frame_{n - 1:05d}.js").read()
-        except Exception:
+            cpu.update(thread_cpu(pid))
+        except OSError:
             pass
-        stop.wait(2.0)
+        if k % 8 == 0:
+            try:
+                urllib.request.urlopen(base + "run.js").read()
+                index = urllib.request.urlopen(base + "frames/index.js").read().decode()
+                n = int(re.search(r"\((\d+)\)", index).group(1))
+                urllib.request.urlopen(base + f"frames/frame_{n - 1:05d}.js").read()
+            except Exception:
+                pass
+        k += 1
+        stop.wait(0.25)
 
 
 def cpu_seconds():
@@ -49,14 +68,16 @@ def run(scenario, sets, out, serve):
     else:
         p = subprocess.Popen(cmd + ["--serve", "0"], stderr=subprocess.PIPE, text=True)
         port = re.search(r"127\.0\.0\.1:(\d+)", p.stderr.readline()).group(1)
-        stop = threading.Event()
-        t = threading.Thread(target=poller, args=(f"http://127.0.0.1:{port}/", stop))
+        stop, cpu = threading.Event(), {}
+        t = threading.Thread(target=poller, args=(f"http://127.0.0.1:{port}/", p.pid, stop, cpu))
         t.start()
         rc = p.wait()
         stop.set()
         t.join()
         if rc != 0:
             sys.exit(f"run failed ({rc})")
+        server = sum(v for tid, v in cpu.items() if tid != p.pid)
+        print(f"  server thread {server:.3f} s CPU, main thread {cpu.get(p.pid, 0):.2f} s (last samples)", flush=True)
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)["timings"]["particle_steps_per_s"], cpu_seconds() - cpu0
 
