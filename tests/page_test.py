@@ -25,7 +25,7 @@ def chromium(args, work):
     """Runs headless chromium on the page and returns its stdout. --virtual-time-budget lets the
     page's scripts (and the frame files they load) run to the end before the dump."""
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
-    cmd = [exe, "--headless", "--disable-gpu", "--no-sandbox", "--virtual-time-budget=10000",
+    cmd = [exe, "--headless", "--disable-gpu", "--no-sandbox", "--disable-dev-shm-usage", "--virtual-time-budget=10000",
            "--user-data-dir=" + os.path.join(work, "profile")] + args
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     if r.returncode != 0:

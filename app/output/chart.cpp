@@ -215,13 +215,18 @@ void renderCharts(const std::string& heading, const std::vector<ChartPanel>& pan
 {
     columns = std::max(1, std::min<int>(columns, int(std::max<size_t>(1, panels.size()))));
     const int rows = int((panels.size() + columns - 1) / columns);
-    const double top = 2.2 * kFont;
+    std::vector<std::string> lines;
+    for (size_t a = 0, b; a <= heading.size(); a = b + 1) {
+        b = std::min(heading.find('\n', a), heading.size());
+        lines.push_back(heading.substr(a, b - a));
+    }
+    const double top = (1.0 + 1.3 * double(lines.size())) * kFont;
     const int width = int(columns * kPanelW), height = int(top + std::max(1, rows) * kPanelH);
     writeCairoPicture(width, height, [&](cairo_t* cr) {
         cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
         cairo_set_font_size(cr, kFont);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text(cr, kFont, 1.5 * kFont, heading, 0);
+        for (size_t k = 0; k < lines.size(); ++k) text(cr, kFont, (1.5 + 1.3 * double(k)) * kFont, lines[k], 0);
         for (size_t k = 0; k < panels.size(); ++k)
             drawPanel(cr, panels[k], double(k % columns) * kPanelW, top + double(k / columns) * kPanelH);
     }, png_path, svg_path);

@@ -36,7 +36,7 @@ std::pair<double, double> chartRange(const ChartPanel& p);
 /// "Nice" tick values (1, 2 or 5 times a power of ten) covering [lo, hi], about `target` of them.
 std::vector<double> chartTicks(double lo, double hi, int target);
 
-/// Draws the panels in a grid of `columns` under a heading line; png or svg path may be empty.
+/// Draws the panels in a grid of `columns` under a heading ('\n' breaks its lines); png or svg path may be empty.
 /// Throws OutputError when a file cannot be written.
 void renderCharts(const std::string& heading, const std::vector<ChartPanel>& panels, int columns,
                   const std::string& png_path, const std::string& svg_path);

@@ -75,7 +75,7 @@ std::string pressureHeading(const ScenarioDef& sc, const World& w, const WallSen
     std::string h = fmt::format("{}: wall pressure averaged over t = {:.4g} to {:.4g} s ({:.3g} s)", sc.title,
                                 w.time() - window, w.time(), window);
     if (janssen)
-        h += fmt::format("; Janssen: K0 = {:.3f}, C1 = {:.3g} /m, gamma = {:.4g} N/m3, surface {:.4g} m",
+        h += fmt::format("\nJanssen: K0 = 1 - sin(phi_i) = {:.3f}, C1 = 2 tan(phi_w) / B = {:.3g} /m, gamma = {:.4g} N/m3, surface {:.4g} m",
                          janssen->k0, janssen->c1_per_m, janssen->unit_weight_n_m3, janssen->surface_m);
     return h;
 }

@@ -6,8 +6,8 @@
 #include "csv_writer.h"
 #include "run/derived.h"
 #include "run/run_figures.h"
-#include "run_page.h"
 #include "run/runner.h"
+#include "run_page.h"
 #include "snapshot.h"
 #include "vtk_writer.h"
 
