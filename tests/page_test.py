@@ -158,6 +158,7 @@ def served(binary, source, work):
         dom = Dom(chromium(["--dump-dom", base + "#frame=0"], work))
         check(proc.poll() is None, "the run was still going while the page loaded")
         check("still going" in dom.by_id["status"]["text"], "the served page says the run is going")
+        check(dom.by_id["title"]["text"].strip() == "Small box", "it shows the scenario's title")
         count = int(dom.by_id["frame-count"]["text"])
         check(count >= 1, f"the served page has {count} frames so far")
         check(dom.by_id["frame-slider"]["attrs"].get("max") == str(count - 1), "its slider spans them")

@@ -24,8 +24,9 @@ void writePageFrame(const std::string& dir, const World& w, int index)
     writeFileAtomically(inDir(dir, "frames/index.js"), pageFrameIndexJs(index + 1));
 }
 
-/// run.js: summary.json (null while the run goes on) and the series so far (the rows as numbers).
-std::string runDataJs(const nlohmann::json& summary, const CsvTable& series)
+/// run.js: the title, summary.json (null while the run goes on) and the series so far (the rows
+/// as numbers).
+std::string runDataJs(const std::string& title, const nlohmann::json& summary, const CsvTable& series)
 {
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<std::vector<double>> v = series.columnValues();
@@ -34,7 +35,8 @@ std::string runDataJs(const nlohmann::json& summary, const CsvTable& series)
         for (const std::vector<double>& c : v) row.push_back(c[r]);
         rows.push_back(std::move(row));
     }
-    const nlohmann::json data = {{"summary", summary}, {"series", {{"columns", series.columns()}, {"rows", rows}}}};
+    const nlohmann::json data = {{"title", title}, {"summary", summary},
+                                 {"series", {{"columns", series.columns()}, {"rows", rows}}}};
     return "OREHOLD.run(" + data.dump() + ");\n";
 }
 
@@ -46,7 +48,7 @@ void Runner::writeFrame()
 {
     const World& w = *world_;
     writePageFrame(opt_.out_dir, w, clock_.frames);
-    writeFileAtomically(inDir(opt_.out_dir, "run.js"), runDataJs(nullptr, series_)); // the series so far
+    writeFileAtomically(inDir(opt_.out_dir, "run.js"), runDataJs(sc_.title, nullptr, series_)); // the series so far
     const std::string stem = fmt::format("frame_{:05d}", clock_.frames);
     if (sc_.output.vtk) {
         std::filesystem::create_directories(inDir(opt_.out_dir, "frames"));
@@ -152,7 +154,7 @@ void Runner::writeResults() const
                               {"timings", timings}, {"results", results}};
     writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");
     writePageFrame(dir, w, clock_.frames); // the final state, after the periodic frames
-    writeFileAtomically(inDir(dir, "run.js"), runDataJs(summary, series_));
+    writeFileAtomically(inDir(dir, "run.js"), runDataJs(sc_.title, summary, series_));
     writePage();
     if (!opt_.quiet)
         fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
