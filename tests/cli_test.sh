@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The command line as a user meets it: check, a bad file (exit 2), Ctrl-C during a run (exit 130,
-# a checkpoint) and resume to completion.
+# a checkpoint) and resume to completion (with the run page), a bad --serve port (exit 2).
 set -u
 bin="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
@@ -23,4 +23,9 @@ wait $pid; rc=$?
 [ -f "$work/run/checkpoint.bin" ] || fail "no checkpoint after SIGINT"
 "$bin" resume "$work/run" --quiet || fail "resume exited $?"
 [ -f "$work/run/summary.json" ] || fail "no summary after resume"
+for f in index.html run.js frames/index.js; do [ -f "$work/run/$f" ] || fail "no $f after resume"; done
+
+"$bin" run "$src/scenarios/tutorial/small_box.toml" --serve 70000 --out "$work/serve" --quiet 2> "$work/serve.txt"; rc=$?
+[ $rc -eq 2 ] || fail "--serve 70000 exited $rc, expected 2"
+grep -q "serve 70000: cannot listen on 127.0.0.1:70000 (allowed: 0 to 65535)" "$work/serve.txt" || fail "--serve message: $(cat "$work/serve.txt")"
 echo "cli ok"
