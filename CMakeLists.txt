@@ -52,13 +52,16 @@ find_package(CLI11 REQUIRED)
 add_library(orehold_app STATIC
   app/commands.cpp
   app/run/derived.cpp
+  app/run/janssen.cpp
   app/run/progress.cpp
   app/run/run_checkpoint.cpp
+  app/run/run_figures.cpp
   app/run/run_outputs.cpp
   app/run/runner.cpp
   app/run/tilt_schedule.cpp
   app/scenario/expectations.cpp
   app/scenario/scenario.cpp
+  app/serve/file_server.cpp
   app/scenario/scenario_build.cpp
   app/scenario/key_table.cpp
   app/scenario/scenario_json.cpp
@@ -70,7 +73,8 @@ add_library(orehold_app STATIC
   app/sweep/sweep_table.cpp
 )
 target_include_directories(orehold_app PUBLIC app)
-target_link_libraries(orehold_app PUBLIC orehold_core orehold_output tomlplusplus::tomlplusplus
+find_package(Threads REQUIRED)
+target_link_libraries(orehold_app PUBLIC orehold_core orehold_output Threads::Threads tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(orehold app/main.cpp)
@@ -89,11 +93,14 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_disc_on_wall.cpp
     tests/test_loading_rig.cpp
     tests/test_expectations.cpp
+    tests/test_file_server.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
     tests/test_polygons.cpp
     tests/test_rolling.cpp
     tests/test_run.cpp
+    tests/test_run_figures.cpp
+    tests/test_run_page.cpp
     tests/test_scenario_errors.cpp
     tests/test_tilt.cpp
     tests/test_surface_fit.cpp
@@ -105,17 +112,22 @@ if(OREHOLD_BUILD_TESTS)
   include(${doctest_DIR}/doctest.cmake)
   doctest_discover_tests(orehold_tests)
 
-  # Read-back with VTK's own reader. The python3 first on PATH (e.g. pyenv) may lack VTK while
-  # Debian's has python3-vtk9: take the first that imports it; without one the test fails.
-  set(OREHOLD_VTK_PYTHON /usr/bin/python3)
+  # The python3 first on PATH (e.g. pyenv) may lack the modules a test needs while Debian's has
+  # them (python3-vtk9, python3-matplotlib): take the first that imports them; without one the
+  # test fails.
   find_program(_orehold_path_python python3)
-  foreach(py ${_orehold_path_python} /usr/bin/python3)
-    execute_process(COMMAND ${py} -c "import vtkmodules.vtkIOXML, numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
-    if(_rc EQUAL 0)
-      set(OREHOLD_VTK_PYTHON ${py})
-      break()
-    endif()
-  endforeach()
+  function(orehold_python_with var imports)
+    set(${var} /usr/bin/python3 PARENT_SCOPE)
+    foreach(py ${_orehold_path_python} /usr/bin/python3)
+      execute_process(COMMAND ${py} -c "import ${imports}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(${var} ${py} PARENT_SCOPE)
+        return()
+      endif()
+    endforeach()
+  endfunction()
+  orehold_python_with(OREHOLD_VTK_PYTHON "vtkmodules.vtkIOXML, numpy")
+  orehold_python_with(OREHOLD_PLOT_PYTHON "matplotlib.image, numpy")
   add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
   add_test(NAME sweep_cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sweep_cli_test.sh $<TARGET_FILE:orehold>
@@ -125,4 +137,11 @@ if(OREHOLD_BUILD_TESTS)
   add_test(NAME vtk_readback
            COMMAND ${OREHOLD_VTK_PYTHON} ${PROJECT_SOURCE_DIR}/tests/vtk_readback.py
                    $<TARGET_FILE:write_sample_outputs> ${CMAKE_BINARY_DIR}/vtk_readback)
+  # The run page in headless chromium (skipped, exit 77, where chromium is missing).
+  add_test(NAME page_in_browser
+           COMMAND ${OREHOLD_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/tests/page_test.py $<TARGET_FILE:orehold>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/page_test)
+  set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME runs_index COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/runs_index_test.py ${PROJECT_SOURCE_DIR}
+                                   ${CMAKE_BINARY_DIR}/runs_index_test)
 endif()

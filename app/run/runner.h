@@ -68,6 +68,7 @@ private:
     void removeSunkParticles();
     void sampleSeries();
     void writeFrame();
+    void writePage() const;
     void writeCheckpoint() const;
     void readCheckpoint();
     /// Writes the run's files; returns the scenario's expectations checked against the results.
