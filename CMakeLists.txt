@@ -51,6 +51,9 @@ find_package(CLI11 REQUIRED)
 # The application layer: scenario files, the procedure runner, the subcommands. No physics.
 add_library(orehold_app STATIC
   app/commands.cpp
+  app/export/export_lammps.cpp
+  app/export/lammps_deck.cpp
+  app/export/lammps_mapping.cpp
   app/run/derived.cpp
   app/run/progress.cpp
   app/run/run_checkpoint.cpp
@@ -80,6 +83,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/main.cpp
     tests/test_box.cpp
     tests/test_contact_law.cpp
+    tests/test_lammps_export.cpp
     tests/test_disc_on_wall.cpp
     tests/test_outputs.cpp
     tests/test_paper_short.cpp
@@ -107,6 +111,11 @@ if(OREHOLD_BUILD_TESTS)
   endforeach()
   add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
+  # orehold against LAMMPS (Debian's lammps, from tools/setup); skipped where lmp is missing.
+  add_test(NAME lammps_crosscheck
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/lammps_crosscheck.py $<TARGET_FILE:orehold>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/lammps_crosscheck)
+  set_tests_properties(lammps_crosscheck PROPERTIES SKIP_RETURN_CODE 77)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
   target_link_libraries(write_sample_outputs PRIVATE orehold_output)
   add_test(NAME vtk_readback

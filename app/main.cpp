@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "errors.h"
+#include "export/export_lammps.h"
 
 int main(int argc, char** argv)
 {
@@ -31,6 +32,17 @@ int main(int argc, char** argv)
     resume_cmd->add_option("dir", resume_dir, "run folder")->required()->check(CLI::ExistingDirectory);
     resume_cmd->add_flag("--quiet", resume_quiet, "no progress output");
 
+    oh::ExportLammpsArgs lmp;
+    CLI::App* lmp_cmd = app.add_subcommand("export-lammps", "write a LAMMPS input deck and data file for a scenario");
+    lmp_cmd->add_option("file", lmp.file, "scenario (.toml)")->required()->check(CLI::ExistingFile);
+    lmp_cmd->add_option("--out", lmp.out_dir, "folder for in.orehold and data.orehold")->required();
+    lmp_cmd->add_option("--set", lmp.sets, "override a key");
+    lmp_cmd->add_option("--particles", lmp.particles_csv, "start from a run's particles.csv instead of the fill lattice")
+        ->check(CLI::ExistingFile);
+    lmp_cmd->add_option("--rolling-as", lmp.rolling_as, "the paper's rotation cap has no LAMMPS model: none or sds");
+    lmp_cmd->add_option("--first-run", lmp.first_run_s, "simulated seconds before the measuring window")
+        ->check(CLI::NonNegativeNumber);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -40,6 +52,7 @@ int main(int argc, char** argv)
     try {
         if (*run_cmd) return oh::runCommand(run);
         if (*check_cmd) return oh::checkCommand(check_file, check_sets);
+        if (*lmp_cmd) return oh::exportLammpsCommand(lmp);
         return oh::resumeCommand(resume_dir, resume_quiet);
     } catch (const oh::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

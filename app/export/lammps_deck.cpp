@@ -1,0 +1,242 @@
+#include "export/lammps_deck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact_law/damping.h"
+#include "errors.h"
+#include "export/lammps_mapping.h"
+
+namespace oh {
+namespace {
+
+/// The sub-model arguments shared by pair_coeff and fix wall/gran, for one stiffness and friction.
+struct ModelArgs {
+    std::string normal_damping;  ///< "hooke K e damping tsuji" or "hooke K 0 damping velocity"
+    std::string tangential;
+    std::string rolling;
+};
+
+struct RollingMap {
+    bool on = false;
+    double mu_r = 0, eta_r = 0;
+};
+
+long long stepsFor(double t_s, double dt_s) { return std::llround(t_s / dt_s); }
+
+/// `rolling sds kR gammaR muR` for Ai et al.'s type C: torque = R_eff^2 kR theta, so
+/// kR = 2.25 K_n mu_r^2 (their eq. 21 divided by R_r^2); the dashpot C_r = 2 eta_r sqrt(I_r k_r)
+/// (I_r = I + m r^2 of the disc) depends on the pair, LAMMPS's gammaR = C_r / R_eff^2 does not:
+/// it is set for the mean disc, R_eff = r/2 against a like disc, R_eff = r against a wall.
+std::string sdsArgs(const RollingMap& r, double k_n, double mean_r, double mean_m, bool wall)
+{
+    const double k_roll = 2.25 * k_n * r.mu_r * r.mu_r;
+    const double r_eff = wall ? mean_r : 0.5 * mean_r;
+    const double i_r = 1.5 * mean_m * mean_r * mean_r;
+    const double c_r = 2.0 * r.eta_r * std::sqrt(i_r * k_roll * r_eff * r_eff);
+    return fmt::format("rolling sds {:.10g} {:.10g} {:.10g}", k_roll, c_r / (r_eff * r_eff), r.mu_r);
+}
+
+ModelArgs modelArgs(const ContactLaw& law, double k_n, double mu, const RollingMap& roll, double mean_r,
+                    double mean_m, bool wall)
+{
+    ModelArgs a;
+    if (law.zeta_n > 0) {
+        a.normal_damping = fmt::format("hooke {:.10g} {:.10g} damping tsuji", k_n, tsujiArgumentForDampingRatio(law.zeta_n));
+    } else {
+        a.normal_damping = fmt::format("hooke {:.10g} 0 damping velocity", k_n);
+    }
+    if (law.friction) {
+        const double x_gamma_t = law.zeta_n > 0 ? law.zeta_t * std::sqrt(law.kappa) / law.zeta_n : 0.0;
+        a.tangential = fmt::format("tangential linear_history {:.10g} {:.10g} {:.10g}", law.kappa * k_n, x_gamma_t, mu);
+    } else {
+        a.tangential = "tangential linear_nohistory 0 0";
+    }
+    if (roll.on) a.rolling = " " + sdsArgs(roll, k_n, mean_r, mean_m, wall);
+    return a;
+}
+
+std::string identifier(const std::string& name)
+{
+    std::string s;
+    for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return s;
+}
+
+RollingMap rollingMap(const ScenarioDef& sc, const ContactLaw& law, const std::string& as, std::vector<std::string>& notes)
+{
+    const std::string& model = sc.world.contact.rolling;
+    if (model == "none") return {};
+    if (model == "epsd" && as.empty()) {
+        notes.push_back("contact.rolling = epsd -> rolling sds (exact spring and cap; the dashpot is set for the mean disc)");
+        return {true, law.mu_r, law.eta_r};
+    }
+    if (as.empty())
+        throw InputError(fmt::format(
+            "{}: contact.rolling = \"{}\" has no LAMMPS equivalent (the paper's per-particle rotation cap and the "
+            "constant torque act on the summed moment or without a spring); pass --rolling-as none (free rotation) "
+            "or --rolling-as sds (rolling sds, mu_R = {}) to export anyway",
+            sc.file, model, model == "constant_torque" ? "rolling_friction" : "rolling_limit"));
+    if (as == "none") {
+        notes.push_back(fmt::format("contact.rolling = {} -> not exported (--rolling-as none: discs rotate freely)", model));
+        return {};
+    }
+    const double mu_r = model == "epsd" || model == "constant_torque" ? law.mu_r : law.alpha;
+    notes.push_back(fmt::format(
+        "contact.rolling = {} -> approximated (--rolling-as sds): rolling sds with mu_R = {} (a disc resting on the "
+        "floor under its weight gets the same limit moment), kR = 2.25 K_n mu_R^2, dashpot from rolling_damping_ratio",
+        model, mu_r));
+    return {true, mu_r, law.eta_r};
+}
+
+void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::string>& notes)
+{
+    for (size_t i = 0; i < w.particles().size(); ++i)
+        if (!w.particles().isDisc(i))
+            throw InputError(fmt::format("{}: particles.shape = \"polygon\": LAMMPS's atom_style sphere holds discs only; "
+                                         "not exported (allowed: shape = \"disc\")", sc.file));
+    if (sc.container.type != "box")
+        throw InputError(fmt::format("{}: container.type = \"{}\": only a box exports (fix wall/gran planes); the "
+                                     "segments of a hold section are not exported (allowed: type = \"box\")",
+                                     sc.file, sc.container.type));
+    const ContactLaw& law = w.law();
+    if (law.zeta_n > 0 && std::isnan(tsujiArgumentForDampingRatio(law.zeta_n)))
+        throw InputError(fmt::format("{}: contact damping ratio {}: outside what LAMMPS's tsuji damping can express "
+                                     "(allowed: 0, or 1.5e-4 to 5.66)", sc.file, law.zeta_n));
+    if (law.zeta_n == 0 && law.zeta_t > 0)
+        notes.push_back("contact.tangential_damping_ratio -> not exported: LAMMPS scales the tangential dashpot by the normal one, which is 0");
+    if (law.friction && law.reset == SlipReset::spring)
+        notes.push_back("contact.slip_reset = spring -> approximated: LAMMPS's linear_history resets spring + dashpot to mu F_n while sliding (orehold's spring_dashpot)");
+    if (!sc.procedure.events.empty())
+        notes.push_back(fmt::format("procedure.events ({} event(s): wall removal, tilt) -> not exported: the deck runs the walls fixed", sc.procedure.events.size()));
+    if (sc.fill.method == "layers")
+        notes.push_back("particles.fill = layers -> not exported: every particle of the data file is released at once");
+    notes.push_back("procedure.settle_energy (settle until still) -> not exported: the first run has a fixed length (--first-run)");
+    if (std::isfinite(sc.container.sink_below_m)) notes.push_back("container.sink_below -> not exported: no particle is taken out");
+    notes.push_back("walls -> approximated: fix wall/gran planes are infinite lines, orehold's box walls end at their corners");
+    notes.push_back("sensors (bins) -> not exported: dump.walls.orehold holds every wall contact's point and force at the end, to bin afterwards");
+    notes.push_back("time_step.max_overlap (blow-up check) -> not exported");
+}
+
+} // namespace
+
+LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportOptions& opt)
+{
+    LammpsDeck deck;
+    checkExportable(sc, w, deck.notes);
+    const ContactLaw& law = w.law();
+    const RollingMap roll = rollingMap(sc, law, opt.rolling_as, deck.notes);
+    const Particles& p = w.particles();
+    const double dt = w.timeStep();
+
+    double r_min = INFINITY, r_max = 0, r_sum = 0, m_sum = 0, x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t i = 0; i < p.size(); ++i) {
+        r_min = std::min(r_min, p.radius[i]), r_max = std::max(r_max, p.radius[i]);
+        r_sum += p.radius[i], m_sum += p.mass[i];
+        x0 = std::min(x0, p.pos[i].x() - p.radius[i]), x1 = std::max(x1, p.pos[i].x() + p.radius[i]);
+        y0 = std::min(y0, p.pos[i].y() - p.radius[i]), y1 = std::max(y1, p.pos[i].y() + p.radius[i]);
+    }
+    for (const WallDef& wd : w.walls())
+        for (const Vec2& q : {wd.p0, wd.p1}) x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+    const double mean_r = r_sum / double(p.size()), mean_m = m_sum / double(p.size());
+    const double margin = 4.0 * r_max;
+
+    deck.first_run_steps = stepsFor(opt.first_run_s, dt);
+    deck.window_steps = std::max(1LL, stepsFor(sc.sensors.window_s, dt));
+    deck.series_every_steps = std::max(1LL, stepsFor(sc.output.series_every_s, dt));
+    const long long total = deck.first_run_steps + deck.window_steps;
+
+    // Data file: atom_style sphere, one atom type; velocities and spins carried over.
+    std::string& d = deck.data;
+    d = fmt::format("LAMMPS data file: {} ({}), from orehold export-lammps; density = m / ((4/3) pi r^3), see in.orehold\n\n",
+                    sc.title, sc.file);
+    d += fmt::format("{} atoms\n1 atom types\n\n", p.size());
+    d += fmt::format("{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms # sphere\n\n",
+                     x0 - margin, x1 + margin, y0 - margin, y1 + margin, -margin, margin);
+    for (size_t i = 0; i < p.size(); ++i)
+        d += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, 2.0 * p.radius[i],
+                         lammpsDiscDensity(p.mass[i], p.radius[i]), p.pos[i].x(), p.pos[i].y());
+    d += "\nVelocities\n\n";
+    for (size_t i = 0; i < p.size(); ++i)
+        d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, p.vel[i].x(), p.vel[i].y(), p.omega[i]);
+
+    const ModelArgs pp = modelArgs(law, law.k_n_pp, law.mu_pp, roll, mean_r, mean_m, false);
+    const ModelArgs pw = modelArgs(law, law.k_n_pw, law.mu_pw, roll, mean_r, mean_m, true);
+
+    std::string& s = deck.input;
+    s = fmt::format("# in.orehold: {} ({}), written by orehold export-lammps for LAMMPS 29 Sep 2021.\n", sc.title, sc.file);
+    s += "# Run: lmp -in in.orehold (or mpirun -np N lmp -in in.orehold), in this folder.\n#\n";
+    s += "# Units: units si, dimension 2. orehold is per metre of thickness; LAMMPS's 2D discs carry no thickness,\n"
+         "# so the numbers are used as they are: mass kg := kg/m, force N := N/m, stiffness N/m := N/m per m,\n"
+         "# dashpot N s/m := N s/m per m, energy J := J/m. LAMMPS 2021 computes a disc's mass as (4/3) pi r^3 rho even\n"
+         "# in 2D, so data.orehold's density is m / ((4/3) pi r^3) with m = pi r^2 rho_orehold (x 1 m); the deck prints\n"
+         "# the total mass to compare. fix nve/sphere disc: I = m r^2 / 2, as orehold's discs.\n#\n";
+    s += fmt::format("# Contact law (orehold -> pair_style granular; fix wall/gran for the walls):\n"
+                     "#   K_n = {:.10g} N/m per m particle-particle, {:.10g} wall (linear, {}) -> hooke K_n\n",
+                     law.k_n_pp, law.k_n_pw, sc.world.contact.normal);
+    if (law.zeta_n > 0)
+        s += fmt::format("#   dashpot C = 2 zeta sqrt(m_eff K), zeta = {:.10g} -> damping tsuji, C = a(e) sqrt(m_eff K), with the hooke\n"
+                         "#   argument e = {:.10g}: a(e) = 1.2728 - 4.2783 e + 11.087 e^2 - 22.348 e^3 + 27.467 e^4 - 18.022 e^5\n"
+                         "#   + 4.8218 e^6 = {:.10g} = 2 zeta (e < 0 is allowed: it is the polynomial's argument, not a restitution)\n",
+                         law.zeta_n, tsujiArgumentForDampingRatio(law.zeta_n), tsujiPrefactor(tsujiArgumentForDampingRatio(law.zeta_n)));
+    else
+        s += "#   no normal dashpot -> damping velocity with 0\n";
+    s += "#   no tension: orehold clamps the total normal force at zero -> limit_damping\n";
+    if (law.friction)
+        s += fmt::format("#   K_t = kappa K_n, kappa = {:.10g}; C_t = 2 zeta_t sqrt(m_eff K_t), zeta_t = {:.10g} -> linear_history kt, xgammat =\n"
+                         "#   zeta_t sqrt(kappa) / zeta; friction tan(phi) = {:.10g} particle, {:.10g} wall\n",
+                         law.kappa, law.zeta_t, law.mu_pp, law.mu_pw);
+    s += fmt::format("#   time step {:.10g} s (orehold's)\n#\n", dt);
+    s += "# Not exported or approximated (orehold -> LAMMPS):\n";
+    for (const std::string& n : deck.notes) s += "#   - " + n + "\n";
+    s += "#\n# LAMMPS 2021 trap: fix wall/gran ... damping tsuji converts its argument again at every init (every plain\n"
+         "# `run`, every write_restart without noinit), so a second plain run changes the wall damping. This deck inits\n"
+         "# once: the window runs with `pre no post no` and the restart is written with noinit. Keep it so when editing.\n\n";
+
+    s += "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\ncomm_modify vel yes\n";
+    s += "read_data data.orehold\n";
+    s += fmt::format("neighbor {:.10g} bin\nneigh_modify delay 0 every 1 check yes\ntimestep {:.17g}\n\n", r_min, dt);
+    s += fmt::format("pair_style granular\npair_coeff * * {} {}{} limit_damping\n\n", pp.normal_damping, pp.tangential, pp.rolling);
+    s += "fix integrate all nve/sphere disc\nfix plane all enforce2d\n";
+    const Vec2 g = w.gravity();
+    if (g.norm() > 0) s += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} 0\n", g.norm(), g.x() / g.norm(), g.y() / g.norm());
+
+    std::vector<std::string> wall_ids, values;
+    for (const WallDef& wd : w.walls()) {
+        const std::string id = identifier(wd.name);
+        std::string plane;
+        const bool vertical = wd.p0.x() == wd.p1.x();
+        const double at = vertical ? wd.p0.x() : wd.p0.y();
+        // The particles lie on the box's inner side: above the bottom, below the top, right of the left wall.
+        const bool low = vertical ? at <= 0.5 * (x0 + x1) : at <= 0.5 * (y0 + y1);
+        plane = fmt::format("{} {} {}", vertical ? "xplane" : "yplane", low ? fmt::format("{:.17g}", at) : "NULL",
+                            low ? "NULL" : fmt::format("{:.17g}", at));
+        s += fmt::format("fix w_{0} all wall/gran granular {1} {2}{3} limit_damping {4} contacts\n", id, pw.normal_damping,
+                         pw.tangential, pw.rolling, plane);
+        s += fmt::format("compute w_{0}_sum all reduce sum f_w_{0}[2] f_w_{0}[3]\n", id);
+        // Force on the wall = minus the force on the particles (N/m per metre of thickness).
+        s += fmt::format("variable {0}_fx equal -c_w_{0}_sum[1]\nvariable {0}_fy equal -c_w_{0}_sum[2]\n", id);
+        wall_ids.push_back(id);
+        values.push_back(fmt::format("v_{0}_fx v_{0}_fy", id));
+    }
+    s += "\n# Kinetic energy, translational + rotational (I = m r^2 / 2; compute erotate/sphere assumes spheres).\n";
+    s += "compute ke_t all ke\nvariable erot_atom atom 0.25*mass*radius*radius*omegaz*omegaz\n"
+         "compute erot all reduce sum v_erot_atom\nvariable ke equal c_ke_t+c_erot\nvariable mass_total equal mass(all)\n";
+    s += "print \"orehold: $(count(all)) particles, total mass ${mass_total} kg (orehold: kg/m)\"\n\n";
+    std::string cols = "v_ke";
+    for (const std::string& v : values) cols += " " + v;
+    s += fmt::format("# series.orehold.txt: every {} steps; walls.orehold.txt: the mean over the last {} steps (the window).\n",
+                     deck.series_every_steps, deck.window_steps);
+    s += fmt::format("fix series all ave/time {0} 1 {0} {1} file series.orehold.txt\n", deck.series_every_steps, cols);
+    s += fmt::format("fix window all ave/time 1 {} {} {} file walls.orehold.txt\n", deck.window_steps, total, cols);
+    std::string dump_cols = "id x y radius";
+    for (const std::string& id : wall_ids)
+        dump_cols += fmt::format(" f_w_{0}[1] f_w_{0}[2] f_w_{0}[3] f_w_{0}[5] f_w_{0}[6]", id);
+    s += fmt::format("dump walls all custom {} dump.walls.orehold {}\n", total, dump_cols);
+    s += fmt::format("thermo {}\nthermo_style custom step time atoms {}\nthermo_modify lost error\n\n", deck.series_every_steps, cols);
+    s += fmt::format("run {}\nrun {} pre no post no\nwrite_restart restart.orehold noinit\n", deck.first_run_steps, deck.window_steps);
+    return deck;
+}
+
+} // namespace oh

@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""orehold against LAMMPS 2021 through decks written by `orehold export-lammps`.
+
+usage: lammps_crosscheck.py OREHOLD_BIN SOURCE_DIR WORK_DIR
+
+Cases (closed forms where there are any; tolerances stated at each check):
+  bounce     a disc dropped on the floor, e = 0.8: LAMMPS's restitution is orehold's in the deck's
+             first run and in its second (`pre no post no`); with a plain second `run` it is not
+             (the fix wall/gran tsuji trap of LAMMPS 2021, shown to exist and to be avoided).
+  head_on    two discs meet head on without gravity, damping ratio 0.3: e = orehold's clamped law.
+  slide_roll a disc launched sliding on the floor ends rolling at 2/3 of its speed (I = m r^2/2).
+  box        orehold settles 200 discs in the small box; LAMMPS runs on from that packing: floor
+             force = weight in both, side forces within 10 %, kinetic energy small in both; once
+             more with mpirun -np 2 (the deck is MPI-clean).
+Exits 77 (skipped) where `lmp` is not installed.
+"""
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+BIN, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+DISC = os.path.join(SRC, "tests", "lammps", "single_disc.toml")
+SMALL_BOX = os.path.join(SRC, "scenarios", "tutorial", "small_box.toml")
+G = 9.81
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def run(cmd, cwd=None):
+    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited {r.returncode}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
+    return r.stdout
+
+
+def export(name, scenario, sets, particles, first_run):
+    out = os.path.join(WORK, name)
+    args = [BIN, "export-lammps", scenario, "--out", out, "--first-run", str(first_run)]
+    for s in sets:
+        args += ["--set", s]
+    if particles is not None:
+        csv = os.path.join(WORK, name + "_particles.csv")
+        if isinstance(particles, str):
+            shutil.copy(particles, csv)
+        else:
+            with open(csv, "w") as f:
+                f.write("id,x_m,y_m,vx_m_s,vy_m_s,angle_rad,omega_rad_s,radius_m,mass_kg_m,contacts\n")
+                for k, (x, y, vx, vy, r) in enumerate(particles):
+                    f.write(f"{k},{x!r},{y!r},{vx!r},{vy!r},0,0,{r!r},0,0\n")
+        args += ["--particles", csv]
+    run(args)
+    return out
+
+
+def lammps(folder, ranks=1):
+    cmd = ["lmp", "-in", "in.orehold", "-log", "log.lammps", "-screen", "none"]
+    if ranks > 1:
+        cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "-np", str(ranks)] + cmd
+    run(cmd, cwd=folder)
+    with open(os.path.join(folder, "log.lammps")) as f:
+        return f.read()
+
+
+def table(path):
+    """Rows of a fix ave/time file as dicts, keyed by its column names."""
+    cols, rows = None, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                cols = line[1:].split()
+            elif line.strip():
+                rows.append(dict(zip(cols, map(float, line.split()))))
+    return rows
+
+
+def disc_mass(r, rho=3000.0):
+    return math.pi * r * r * rho
+
+
+def clamped_restitution(zeta):
+    """orehold's restitution of the clamped spring-dashpot (adapters/contact_law/restitution.h)."""
+    if zeta < 1:
+        b = math.sqrt(1 - zeta * zeta)
+        tau = math.atan2(2 * zeta * b, 2 * zeta * zeta - 1) / b
+    else:
+        g = math.sqrt(zeta * zeta - 1)
+        tau = math.atanh(2 * zeta * g / (2 * zeta * zeta - 1)) / g
+    return math.exp(-zeta * tau)
+
+
+def bounces(rows, dt, m):
+    """(step of impact, e) for each floor contact: speeds from the kinetic energy just before and
+    after, the gravity impulse over the contact added back (e of the contact law alone)."""
+    out, k = [], 1
+    while k < len(rows):
+        if rows[k]["v_bottom_fy"] > 0 and rows[k - 1]["v_bottom_fy"] == 0:
+            a = k
+            while k < len(rows) and rows[k]["v_bottom_fy"] > 0:
+                k += 1
+            if k >= len(rows):
+                break
+            v_in = math.sqrt(2 * rows[a - 1]["v_ke"] / m)
+            v_out = math.sqrt(2 * rows[k]["v_ke"] / m)
+            out.append((rows[a]["TimeStep"], v_in, (v_out + G * (k - a + 1) * dt) / v_in))
+        k += 1
+    return out
+
+
+def case_bounce():
+    r, e = 0.005, 0.8
+    sets = ['contact.damping="restitution"', f"contact.restitution={e}", 'contact.tangential="none"', 'sensors.window="0.6 s"']
+    folder = export("bounce", DISC, sets, [(0.05, 0.1, 0.0, 0.0, r)], 0.35)
+    log = lammps(folder)
+    m = disc_mass(r)
+    mass = float(re.search(r"total mass (\S+) kg", log).group(1))
+    check(abs(mass / m - 1) < 1e-12, f"bounce: LAMMPS mass {mass:.12g} kg = orehold's pi r^2 rho = {m:.12g} kg/m")
+    dt = 1e-5
+    first_run = round(0.35 / dt)
+    b = [x for x in bounces(table(os.path.join(folder, "series.orehold.txt")), dt, m) if x[1] > 0.6]
+    run1 = [x[2] for x in b if x[0] < first_run]
+    run2 = [x[2] for x in b if x[0] > first_run]
+    print(f"     bounce e (v > 0.6 m/s): first run {run1}, second run {run2}")
+    check(run1 and run2, "bounce: impacts in both runs of the deck")
+    if run1 and run2:
+        check(all(abs(x / e - 1) < 0.01 for x in run1 + run2), f"bounce: e within 1 % of orehold's {e} in both runs")
+        check(abs(run2[0] / run1[0] - 1) < 0.002, "bounce: wall damping the same in both runs (e within 0.2 %)")
+    # The trap: the same deck with a plain second run re-converts the wall's damping argument.
+    with open(os.path.join(folder, "in.orehold")) as f:
+        deck = f.read()
+    trap = os.path.join(WORK, "bounce_trap")
+    shutil.rmtree(trap, ignore_errors=True)
+    shutil.copytree(folder, trap)
+    with open(os.path.join(trap, "in.orehold"), "w") as f:
+        f.write(deck.replace(" pre no post no", ""))
+    lammps(trap)
+    t = [x for x in bounces(table(os.path.join(trap, "series.orehold.txt")), dt, m) if x[1] > 0.3]
+    t2 = [x[2] for x in t if x[0] > first_run]
+    print(f"     trap deck (plain second run): second-run e {t2}")
+    check(t2 and abs(t2[0] / e - 1) > 0.1, "bounce: a plain second run changes the wall restitution by > 10 % (the trap is real)")
+
+
+def case_head_on():
+    r, zeta, v = 0.005, 0.3, 0.5
+    sets = ['gravity="0 m/s2"', 'contact.damping="ratio"', f"contact.damping_ratio={zeta}", 'contact.tangential="none"', 'sensors.window="0.01 s"']
+    folder = export("head_on", DISC, sets, [(0.04, 0.1, v, 0.0, r), (0.0605, 0.1, -v, 0.0, r)], 0.0)
+    lammps(folder)
+    rows = table(os.path.join(folder, "series.orehold.txt"))
+    e = math.sqrt(rows[-1]["v_ke"] / rows[0]["v_ke"])
+    want = clamped_restitution(zeta)
+    check(abs(e / want - 1) < 0.01, f"head_on: LAMMPS e = {e:.5f}, orehold's clamped law e({zeta}) = {want:.5f} (1 %)")
+
+
+def case_slide_roll():
+    r, v0 = 0.005, 1.0
+    folder = export("slide_roll", DISC, ['sensors.window="0.2 s"'], [(0.02, r, v0, 0.0, r)], 0.0)
+    lammps(folder)
+    m = disc_mass(r)
+    ke = table(os.path.join(folder, "series.orehold.txt"))[-1]["v_ke"]
+    # Rolling at v = 2 v0 / 3 with I = m r^2 / 2: KE = (1/2 + 1/4) m v^2 = m v0^2 / 3.
+    want = m * v0 * v0 / 3
+    check(abs(ke / want - 1) < 0.01, f"slide_roll: LAMMPS KE {ke:.6g} J, rolling at 2/3 v0 gives {want:.6g} J/m (1 %)")
+
+
+def case_box():
+    runs = os.path.join(WORK, "box_run")
+    sets = ['contact.rolling="none"', 'contact.slip_reset="spring_dashpot"', "output.vtk=false"]
+    args = [BIN, "run", SMALL_BOX, "--out", runs, "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    run(args)
+    with open(os.path.join(runs, "summary.json")) as f:
+        res = json.load(f)["results"]
+    weight = res["weight_n_m"]
+    oh = {w["name"]: w["force_n_m"] for w in res["walls"]}
+    folder = export("box", SMALL_BOX, sets, os.path.join(runs, "particles.csv"), 0.05)
+    lammps(folder)
+    last = table(os.path.join(folder, "walls.orehold.txt"))[-1]
+    ke = table(os.path.join(folder, "series.orehold.txt"))[-1]["v_ke"]
+    print(f"     box: weight {weight:.6g} N/m; floor orehold {oh['bottom'][1]:.6g}, LAMMPS {last['v_bottom_fy']:.6g}; "
+          f"left orehold {oh['left'][0]:.6g}, LAMMPS {last['v_left_fx']:.6g}; right orehold {oh['right'][0]:.6g}, "
+          f"LAMMPS {last['v_right_fx']:.6g} N/m; KE orehold {res['kinetic_energy_j_m']:.3g}, LAMMPS {ke:.3g} J/m")
+    for name, f in (("orehold", -oh["bottom"][1]), ("LAMMPS", -last["v_bottom_fy"])):
+        check(abs(f / weight - 1) < 0.01, f"box: {name} floor force {f:.6g} N/m = weight within 1 %")
+    for side, col in (("left", "v_left_fx"), ("right", "v_right_fx")):
+        check(abs(last[col] / oh[side][0] - 1) < 0.10, f"box: {side} wall force, LAMMPS within 10 % of orehold")
+    check(ke < 1e-6 * weight * 0.1, f"box: LAMMPS kinetic energy {ke:.3g} J/m small (< 1e-6 weight x box width)")
+    if shutil.which("mpirun"):
+        mpi = os.path.join(WORK, "box_mpi")
+        shutil.rmtree(mpi, ignore_errors=True)
+        shutil.copytree(folder, mpi, ignore=shutil.ignore_patterns("*.txt", "log.*", "dump.*", "restart.*"))
+        lammps(mpi, ranks=2)
+        m = table(os.path.join(mpi, "walls.orehold.txt"))[-1]
+        check(abs(m["v_bottom_fy"] / last["v_bottom_fy"] - 1) < 1e-3 and abs(m["v_left_fx"] / last["v_left_fx"] - 1) < 0.05,
+              f"box: mpirun -np 2 gives floor {m['v_bottom_fy']:.6g} and left {m['v_left_fx']:.6g} N/m (0.1 %, 5 %)")
+    else:
+        print("     box: mpirun not installed, the MPI run is left out")
+
+
+if __name__ == "__main__":
+    if shutil.which("lmp") is None:
+        print("skipped: LAMMPS (lmp) is not installed; apt-get install lammps (tools/setup does)")
+        sys.exit(77)
+    shutil.rmtree(WORK, ignore_errors=True)
+    os.makedirs(WORK)
+    for case in (case_bounce, case_head_on, case_slide_roll, case_box):
+        case()
+    if failures:
+        sys.exit(f"{len(failures)} check(s) failed")
+    print("lammps cross-check ok")

@@ -1,0 +1,130 @@
+// export-lammps: the unit conversions and the deck's structure. Running the deck in LAMMPS and
+// comparing with orehold is tests/lammps_crosscheck.sh.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <regex>
+#include <sstream>
+
+#include "errors.h"
+#include "export/lammps_deck.h"
+#include "export/lammps_mapping.h"
+#include "scenario/scenario.h"
+
+using namespace oh;
+
+namespace {
+
+const std::string kSmallBox = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/tutorial/small_box.toml";
+
+struct Exported {
+    ScenarioDef sc;
+    World world;
+    LammpsDeck deck;
+};
+
+Exported exportSmallBox(std::vector<std::string> sets, const std::string& rolling_as = "")
+{
+    ScenarioDef sc = loadScenario(kSmallBox, sets);
+    World w(sc.world, scenarioParticles(sc), containerWalls(sc));
+    LammpsExportOptions opt;
+    opt.rolling_as = rolling_as;
+    opt.first_run_s = 0.1;
+    LammpsDeck deck = lammpsDeck(sc, w, opt);
+    return {std::move(sc), std::move(w), std::move(deck)};
+}
+
+int countMatches(const std::string& s, const std::regex& re)
+{
+    return int(std::distance(std::sregex_iterator(s.begin(), s.end(), re), std::sregex_iterator()));
+}
+
+} // namespace
+
+TEST_CASE("LAMMPS's Tsuji damping argument reproduces orehold's dashpot 2 zeta sqrt(m K)")
+{
+    for (double zeta : {0.01, 0.07, 0.3, 0.6, 1.0, 3.0}) {
+        const double e = tsujiArgumentForDampingRatio(zeta);
+        CHECK(tsujiPrefactor(e) == doctest::Approx(2.0 * zeta).epsilon(1e-12));
+    }
+    // Critical damping needs an argument below 0 (a(0) = 1.2728 < 2): a(-0.12115) = 2.0000.
+    CHECK(tsujiArgumentForDampingRatio(1.0) == doctest::Approx(-0.12115).epsilon(1e-3));
+    CHECK(tsujiArgumentForDampingRatio(0.63) > 0.0);
+    CHECK(std::isnan(tsujiArgumentForDampingRatio(6.0)));
+    CHECK(std::isnan(tsujiArgumentForDampingRatio(1e-5)));
+}
+
+TEST_CASE("LAMMPS 2021's sphere mass (4/3) pi r^3 rho gives orehold's disc mass per metre")
+{
+    const double r = 0.004, rho = 3000.0, m = M_PI * r * r * rho;
+    const double rho_l = lammpsDiscDensity(m, r);
+    CHECK(4.0 / 3.0 * M_PI * r * r * r * rho_l == doctest::Approx(m).epsilon(1e-14));
+    CHECK(rho_l == doctest::Approx(0.75 * rho / r).epsilon(1e-14));
+}
+
+TEST_CASE("The small box exports: stiffness, damping, walls, one init, every particle")
+{
+    const Exported x = exportSmallBox({"contact.rolling=\"none\"", "contact.slip_reset=\"spring_dashpot\""});
+    const ContactLaw& law = x.world.law();
+    const std::string& in = x.deck.input;
+    // Particle-particle and wall stiffness as hooke K_n; the wall's is twice the pair's (rigid wall).
+    std::smatch m;
+    REQUIRE(std::regex_search(in, m, std::regex(R"(pair_coeff \* \* hooke (\S+) (\S+) damping tsuji tangential linear_history (\S+) (\S+) (\S+) limit_damping)")));
+    CHECK(std::stod(m[1]) == doctest::Approx(law.k_n_pp).epsilon(1e-9));
+    CHECK(tsujiPrefactor(std::stod(m[2])) == doctest::Approx(2.0 * law.zeta_n).epsilon(1e-8));
+    CHECK(std::stod(m[3]) == doctest::Approx(law.kappa * law.k_n_pp).epsilon(1e-9));
+    // LAMMPS's tangential dashpot xgammat * a sqrt(m K_n) = orehold's 2 zeta_t sqrt(m kappa K_n).
+    CHECK(std::stod(m[4]) * 2.0 * law.zeta_n == doctest::Approx(2.0 * law.zeta_t * std::sqrt(law.kappa)).epsilon(1e-9));
+    CHECK(std::stod(m[5]) == doctest::Approx(std::tan(34.0 * M_PI / 180.0)).epsilon(1e-9));
+    std::smatch wb;
+    REQUIRE(std::regex_search(in, wb, std::regex(R"(fix w_bottom all wall/gran granular hooke (\S+) .* tangential linear_history \S+ \S+ (\S+) limit_damping yplane 0 NULL contacts)")));
+    CHECK(std::stod(wb[1]) == doctest::Approx(2.0 * law.k_n_pp).epsilon(1e-9));
+    CHECK(std::stod(wb[2]) == doctest::Approx(std::tan(30.0 * M_PI / 180.0)).epsilon(1e-9));
+    CHECK(in.find("fix w_left all wall/gran") != std::string::npos);
+    CHECK(in.find("xplane 0 NULL contacts") != std::string::npos);
+    CHECK(in.find("xplane NULL 0.10000000000000001 contacts") != std::string::npos);
+    CHECK(in.find(fmt::format("timestep {:.17g}", x.world.timeStep())) != std::string::npos);
+    CHECK(in.find("fix integrate all nve/sphere disc") != std::string::npos);
+    CHECK(in.find("fix gravity all gravity 9.8100000000000005 vector 0 -1 0") != std::string::npos);
+    // One init: the first run is the only plain one, later ones skip setup, the restart skips init.
+    CHECK(countMatches(in, std::regex(R"(\nrun \d+\n)")) == 1);
+    CHECK(countMatches(in, std::regex(R"(\nrun \d+ pre no post no\n)")) == 1);
+    CHECK(in.find("write_restart restart.orehold noinit") != std::string::npos);
+    CHECK(x.deck.first_run_steps == std::llround(0.1 / x.world.timeStep()));
+    // The data file: every particle, with a density that gives back its mass.
+    const Particles& p = x.world.particles();
+    CHECK(x.deck.data.find(fmt::format("\n{} atoms\n", p.size())) != std::string::npos);
+    std::istringstream data(x.deck.data.substr(x.deck.data.find("Atoms # sphere")));
+    std::string line;
+    std::getline(data, line), std::getline(data, line);
+    for (size_t i = 0; i < p.size(); ++i) {
+        int id, type;
+        double diameter, density, px, py, pz;
+        data >> id >> type >> diameter >> density >> px >> py >> pz;
+        REQUIRE(id == int(i) + 1);
+        CHECK(M_PI / 6.0 * diameter * diameter * diameter * density == doctest::Approx(p.mass[i]).epsilon(1e-14));
+        CHECK(px == p.pos[i].x());
+        CHECK(py == p.pos[i].y());
+    }
+}
+
+TEST_CASE("What LAMMPS cannot express is refused or named")
+{
+    // The paper's rotation cap (the default) is refused unless mapped on request.
+    CHECK_THROWS_AS(exportSmallBox({}), InputError);
+    const Exported none = exportSmallBox({}, "none");
+    CHECK(none.deck.input.find("rolling sds") == std::string::npos);
+    const Exported sds = exportSmallBox({}, "sds");
+    std::smatch m;
+    REQUIRE(std::regex_search(sds.deck.input, m, std::regex(R"(pair_coeff .* rolling sds (\S+) (\S+) (\S+) limit_damping)")));
+    CHECK(std::stod(m[3]) == doctest::Approx(2.5));
+    CHECK(std::stod(m[1]) == doctest::Approx(2.25 * sds.world.law().k_n_pp * 2.5 * 2.5).epsilon(1e-9));
+    // Every note is in the deck's header too.
+    for (const std::string& n : sds.deck.notes) CHECK(sds.deck.input.find("#   - " + n) != std::string::npos);
+    bool slip_noted = false;
+    for (const std::string& n : sds.deck.notes) slip_noted |= n.find("slip_reset = spring ") != std::string::npos;
+    CHECK(slip_noted);
+    CHECK_THROWS_AS(exportSmallBox({"particles.shape=\"polygon\""}, "none"), InputError);
+    CHECK_THROWS_AS(exportSmallBox({"contact.damping_ratio=8.0"}, "none"), InputError);
+}
