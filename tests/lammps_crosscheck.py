@@ -25,7 +25,6 @@ import sys
 BIN, SRC, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 DISC = os.path.join(SRC, "tests", "lammps", "single_disc.toml")
 SMALL_BOX = os.path.join(SRC, "scenarios", "tutorial", "small_box.toml")
-G = 9.81
 failures = []
 
 
@@ -97,42 +96,39 @@ def clamped_restitution(zeta):
     return math.exp(-zeta * tau)
 
 
-def bounces(rows, dt, m):
-    """(step of impact, e) for each floor contact: speeds from the kinetic energy just before and
-    after, the gravity impulse over the contact added back (e of the contact law alone)."""
-    out, k = [], 1
-    while k < len(rows):
-        if rows[k]["v_bottom_fy"] > 0 and rows[k - 1]["v_bottom_fy"] == 0:
-            a = k
-            while k < len(rows) and rows[k]["v_bottom_fy"] > 0:
-                k += 1
-            if k >= len(rows):
-                break
-            v_in = math.sqrt(2 * rows[a - 1]["v_ke"] / m)
-            v_out = math.sqrt(2 * rows[k]["v_ke"] / m)
-            out.append((rows[a]["TimeStep"], v_in, (v_out + G * (k - a + 1) * dt) / v_in))
-        k += 1
+def contacts(rows):
+    """(step, e) for each wall contact without gravity: the kinetic energy is constant between
+    contacts, e = sqrt(KE after / KE before) from those plateaus (step: the first row after)."""
+    out, before = [], rows[0]["v_ke"]
+    for prev, row in zip(rows, rows[1:]):
+        if abs(row["v_ke"] / prev["v_ke"] - 1) > 1e-9:
+            continue  # in contact, or just out of one
+        if abs(row["v_ke"] / before - 1) > 1e-9:
+            out.append((row["TimeStep"], math.sqrt(row["v_ke"] / before)))
+            before = row["v_ke"]
     return out
 
 
 def case_bounce():
-    r, e = 0.005, 0.8
-    sets = ['contact.damping="restitution"', f"contact.restitution={e}", 'contact.tangential="none"', 'sensors.window="0.6 s"']
-    folder = export("bounce", DISC, sets, [(0.05, 0.1, 0.0, 0.0, r)], 0.35)
+    # Without gravity, between floor and lid 50 mm apart: each contact is the wall law alone.
+    r, e, dt = 0.005, 0.8, 1e-6  # 1/500 of a contact
+    sets = ['gravity="0 m/s2"', 'container.height="50 mm"', "container.top=true", 'contact.damping="restitution"',
+            f"contact.restitution={e}", 'contact.tangential="none"', 'sensors.window="0.3 s"',
+            'output.series_every="1 ms"', 'time_step.value="1e-6 s"']
+    folder = export("bounce", DISC, sets, [(0.05, 0.025, 0.0, -1.0, r)], 0.1)
     log = lammps(folder)
     m = disc_mass(r)
-    mass = float(re.search(r"total mass (\S+) kg", log).group(1))
+    mass = float(re.search(r"total mass ([-+0-9.eE]+) kg", log).group(1))
     check(abs(mass / m - 1) < 1e-12, f"bounce: LAMMPS mass {mass:.12g} kg = orehold's pi r^2 rho = {m:.12g} kg/m")
-    dt = 1e-5
-    first_run = round(0.35 / dt)
-    b = [x for x in bounces(table(os.path.join(folder, "series.orehold.txt")), dt, m) if x[1] > 0.6]
-    run1 = [x[2] for x in b if x[0] < first_run]
-    run2 = [x[2] for x in b if x[0] > first_run]
-    print(f"     bounce e (v > 0.6 m/s): first run {run1}, second run {run2}")
-    check(run1 and run2, "bounce: impacts in both runs of the deck")
+    first_run = round(0.1 / dt)
+    b = contacts(table(os.path.join(folder, "series.orehold.txt")))
+    run1 = [x[1] for x in b if x[0] < first_run]
+    run2 = [x[1] for x in b if x[0] > first_run]
+    print(f"     bounce e: first run {run1}, second run {run2}")
+    check(run1 and run2, "bounce: wall contacts in both runs of the deck")
     if run1 and run2:
-        check(all(abs(x / e - 1) < 0.01 for x in run1 + run2), f"bounce: e within 1 % of orehold's {e} in both runs")
-        check(abs(run2[0] / run1[0] - 1) < 0.002, "bounce: wall damping the same in both runs (e within 0.2 %)")
+        check(all(abs(x / e - 1) < 0.005 for x in run1 + run2), f"bounce: e within 0.5 % of orehold's {e} in both runs")
+        check(max(run1 + run2) / min(run1 + run2) - 1 < 0.002, "bounce: wall damping the same in both runs (e within 0.2 %)")
     # The trap: the same deck with a plain second run re-converts the wall's damping argument.
     with open(os.path.join(folder, "in.orehold")) as f:
         deck = f.read()
@@ -142,16 +138,17 @@ def case_bounce():
     with open(os.path.join(trap, "in.orehold"), "w") as f:
         f.write(deck.replace(" pre no post no", ""))
     lammps(trap)
-    t = [x for x in bounces(table(os.path.join(trap, "series.orehold.txt")), dt, m) if x[1] > 0.3]
-    t2 = [x[2] for x in t if x[0] > first_run]
+    t2 = [x[1] for x in contacts(table(os.path.join(trap, "series.orehold.txt"))) if x[0] > first_run]
     print(f"     trap deck (plain second run): second-run e {t2}")
     check(t2 and abs(t2[0] / e - 1) > 0.1, "bounce: a plain second run changes the wall restitution by > 10 % (the trap is real)")
 
 
 def case_head_on():
     r, zeta, v = 0.005, 0.3, 0.5
-    sets = ['gravity="0 m/s2"', 'contact.damping="ratio"', f"contact.damping_ratio={zeta}", 'contact.tangential="none"', 'sensors.window="0.01 s"']
-    folder = export("head_on", DISC, sets, [(0.04, 0.1, v, 0.0, r), (0.0605, 0.1, -v, 0.0, r)], 0.0)
+    # dt = 1e-6 s, 1/440 of the contact: the half-step dashpot's O(dt) error is then below 0.2 %.
+    sets = ['gravity="0 m/s2"', 'contact.damping="ratio"', f"contact.damping_ratio={zeta}", 'contact.tangential="none"',
+            'sensors.window="0.01 s"', 'time_step.value="1e-6 s"', 'output.series_every="1e-4 s"']
+    folder = export("head_on", DISC, sets, [(0.04, 0.1, v, 0.0, r), (0.0505, 0.1, -v, 0.0, r)], 0.0)
     lammps(folder)
     rows = table(os.path.join(folder, "series.orehold.txt"))
     e = math.sqrt(rows[-1]["v_ke"] / rows[0]["v_ke"])
@@ -161,7 +158,8 @@ def case_head_on():
 
 def case_slide_roll():
     r, v0 = 0.005, 1.0
-    folder = export("slide_roll", DISC, ['sensors.window="0.2 s"'], [(0.02, r, v0, 0.0, r)], 0.0)
+        # Rolls from t = v0 / (3 mu g) = 0.059 s, 50 mm on: stopped at 0.08 s before the right wall.
+    folder = export("slide_roll", DISC, ['sensors.window="0.08 s"'], [(0.01, r, v0, 0.0, r)], 0.0)
     lammps(folder)
     m = disc_mass(r)
     ke = table(os.path.join(folder, "series.orehold.txt"))[-1]["v_ke"]
@@ -188,8 +186,10 @@ def case_box():
     print(f"     box: weight {weight:.6g} N/m; floor orehold {oh['bottom'][1]:.6g}, LAMMPS {last['v_bottom_fy']:.6g}; "
           f"left orehold {oh['left'][0]:.6g}, LAMMPS {last['v_left_fx']:.6g}; right orehold {oh['right'][0]:.6g}, "
           f"LAMMPS {last['v_right_fx']:.6g} N/m; KE orehold {res['kinetic_energy_j_m']:.3g}, LAMMPS {ke:.3g} J/m")
-    for name, f in (("orehold", -oh["bottom"][1]), ("LAMMPS", -last["v_bottom_fy"])):
-        check(abs(f / weight - 1) < 0.01, f"box: {name} floor force {f:.6g} N/m = weight within 1 %")
+    # Force balance: floor plus the side walls' friction carry the weight.
+    for name, f in (("orehold", -sum(v[1] for v in oh.values())), ("LAMMPS", -sum(last[f"v_{w}_fy"] for w in oh))):
+        check(abs(f / weight - 1) < 0.01, f"box: {name} vertical wall forces {f:.6g} N/m = weight within 1 %")
+    check(abs(last["v_bottom_fy"] / oh["bottom"][1] - 1) < 0.05, "box: floor force, LAMMPS within 5 % of orehold")
     for side, col in (("left", "v_left_fx"), ("right", "v_right_fx")):
         check(abs(last[col] / oh[side][0] - 1) < 0.10, f"box: {side} wall force, LAMMPS within 10 % of orehold")
     check(ke < 1e-6 * weight * 0.1, f"box: LAMMPS kinetic energy {ke:.3g} J/m small (< 1e-6 weight x box width)")

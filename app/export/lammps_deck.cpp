@@ -221,7 +221,8 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
         values.push_back(fmt::format("v_{0}_fx v_{0}_fy", id));
     }
     s += "\n# Kinetic energy, translational + rotational (I = m r^2 / 2; compute erotate/sphere assumes spheres).\n";
-    s += "compute ke_t all ke\nvariable erot_atom atom 0.25*mass*radius*radius*omegaz*omegaz\n"
+    s += "compute ke_t all ke\ncompute spin all property/atom radius omegaz\n"
+         "variable erot_atom atom 0.25*mass*c_spin[1]*c_spin[1]*c_spin[2]*c_spin[2]\n"
          "compute erot all reduce sum v_erot_atom\nvariable ke equal c_ke_t+c_erot\nvariable mass_total equal mass(all)\n";
     s += "print \"orehold: $(count(all)) particles, total mass ${mass_total} kg (orehold: kg/m)\"\n\n";
     std::string cols = "v_ke";
