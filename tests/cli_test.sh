@@ -14,6 +14,15 @@ printf '[contact]\nfriction_particle = "95 deg"\n' > "$work/bad.toml"
 [ $rc -eq 2 ] || fail "bad file exited $rc, expected 2"
 grep -q "bad.toml:2: contact.friction_particle" "$work/bad.txt" || fail "bad-file message: $(cat "$work/bad.txt")"
 
+# export-lammps: the paper's rotation cap is refused (exit 2) unless mapped on request.
+"$bin" export-lammps "$src/scenarios/paper/static_box.toml" --out "$work/lammps" 2> "$work/lammps.txt"; rc=$?
+[ $rc -eq 2 ] || fail "export-lammps of the paper's cap exited $rc, expected 2"
+grep -q -- "--rolling-as" "$work/lammps.txt" || fail "export-lammps message: $(cat "$work/lammps.txt")"
+"$bin" export-lammps "$src/scenarios/paper/static_box.toml" --out "$work/lammps" --rolling-as none > "$work/lammps.txt" \
+  || fail "export-lammps --rolling-as none exited $?"
+[ -f "$work/lammps/in.orehold" ] && [ -f "$work/lammps/data.orehold" ] || fail "export-lammps wrote no deck"
+grep -q "particles.fill = layers -> not exported" "$work/lammps.txt" || fail "export-lammps did not name the layered fill"
+
 "$bin" run "$src/scenarios/paper/static_box.toml" --set particles.count=1200 --out "$work/run" --quiet &
 pid=$!
 sleep 2
