@@ -52,6 +52,7 @@ find_package(CLI11 REQUIRED)
 add_library(orehold_app STATIC
   app/commands.cpp
   app/export/export_lammps.cpp
+  app/export/import_lammps.cpp
   app/export/lammps_deck.cpp
   app/export/lammps_mapping.cpp
   app/run/derived.cpp

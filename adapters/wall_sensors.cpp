@@ -11,7 +11,9 @@
 
 namespace oh {
 
-WallSensors::WallSensors(const World& world, const WallSensorDef& def) : def_(def)
+WallSensors::WallSensors(const World& world, const WallSensorDef& def) : WallSensors(world.walls(), def) {}
+
+WallSensors::WallSensors(const std::vector<WallDef>& walls, const WallSensorDef& def) : def_(def)
 {
     if (def.bins < 1 || def.bins > 100000)
         throw InputError(fmt::format("sensors.bins = {}: out of range (allowed: 1 to 100000)", def.bins));
@@ -19,7 +21,7 @@ WallSensors::WallSensors(const World& world, const WallSensorDef& def) : def_(de
         throw InputError(fmt::format("sensors.bin_length = {} m: must be >= 0", def.bin_length_m));
     if (!(def.thickness_m > 0.0))
         throw InputError(fmt::format("sensors.thickness = {} m: must be > 0", def.thickness_m));
-    for (const WallDef& w : world.walls()) {
+    for (const WallDef& w : walls) {
         Bins b;
         b.length_m = (w.p1 - w.p0).norm();
         const int n = def.bin_length_m > 0 ? std::max(1, int(std::ceil(b.length_m / def.bin_length_m - 1e-9)))
@@ -51,22 +53,26 @@ void WallSensors::observe(const World& world)
     for (const Contact& c : world.contacts().wall) {
         if (!c.touching) continue;
         const WallState& w = world.wallStates()[c.j];
-        Bins& b = bins_[c.j];
-        const Vec2 along = (w.b - w.a) / b.length_m;
-        Vec2 side = perp(along);
-        if (side.dot(world.particles().pos[c.i] - w.a) < 0) side = -side;
         // Force of the particle on the wall: minus the contact force on the particle.
-        const Vec2 f = -(c.f_n * c.normal + c.f_t * perp(c.normal));
-        const double fn = -f.dot(side), ft = f.dot(along);
-        const double s = (c.point - w.a).dot(along);
-        const int k = std::clamp(int(s / b.bin_m), 0, int(b.fn.size()) - 1);
-        b.fn[k] += fn;
-        b.ft[k] += ft;
-        b.count[k] += 1.0;
-        b.force += f;
-        b.fn_total += fn;
-        b.ft_total += ft;
+        add(c.j, w.a, w.b, world.particles().pos[c.i], c.point, -(c.f_n * c.normal + c.f_t * perp(c.normal)));
     }
+}
+
+void WallSensors::add(int w, const Vec2& a, const Vec2& b_end, const Vec2& centre, const Vec2& point, const Vec2& f)
+{
+    Bins& b = bins_[w];
+    const Vec2 along = (b_end - a) / b.length_m;
+    Vec2 side = perp(along);
+    if (side.dot(centre - a) < 0) side = -side;
+    const double fn = -f.dot(side), ft = f.dot(along);
+    const double s = (point - a).dot(along);
+    const int k = std::clamp(int(s / b.bin_m), 0, int(b.fn.size()) - 1);
+    b.fn[k] += fn;
+    b.ft[k] += ft;
+    b.count[k] += 1.0;
+    b.force += f;
+    b.fn_total += fn;
+    b.ft_total += ft;
 }
 
 WallProfile WallSensors::profile(int w, double t_s) const

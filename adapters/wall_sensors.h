@@ -30,11 +30,18 @@ struct WallProfile {
 class WallSensors {
 public:
     WallSensors(const World& world, const WallSensorDef& def);
+    /// The same for walls at their reference place (contacts read back from another code).
+    WallSensors(const std::vector<WallDef>& walls, const WallSensorDef& def);
 
     /// Starts a new averaging window (clears the sums).
     void reset(double t_s);
-    /// Adds the world's current wall contacts.
+    /// Adds the world's current wall contacts (one observed step).
     void observe(const World& world);
+    /// One observed step more, whose contacts come through add().
+    void countStep() { ++steps_; }
+    /// Adds one contact on wall w (now between a and b): the force of the particle on the wall (N
+    /// per metre), at `point`, from a particle centred at `centre` (which side pushes).
+    void add(int w, const Vec2& a, const Vec2& b, const Vec2& centre, const Vec2& point, const Vec2& force);
     /// Means over the window so far, for wall w.
     WallProfile profile(int w, double t_s) const;
     size_t wallCount() const { return bins_.size(); }

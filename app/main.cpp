@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "errors.h"
 #include "export/export_lammps.h"
+#include "export/import_lammps.h"
 
 int main(int argc, char** argv)
 {
@@ -43,6 +44,11 @@ int main(int argc, char** argv)
     lmp_cmd->add_option("--first-run", lmp.first_run_s, "simulated seconds before the measuring window")
         ->check(CLI::NonNegativeNumber);
 
+    std::string import_dir, import_out;
+    CLI::App* import_cmd = app.add_subcommand("import-lammps", "bin the wall contacts of a LAMMPS run of an exported deck into walls.csv");
+    import_cmd->add_option("dir", import_dir, "the folder export-lammps wrote and LAMMPS ran in")->required()->check(CLI::ExistingDirectory);
+    import_cmd->add_option("--out", import_out, "run folder to write walls.csv to")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -53,6 +59,7 @@ int main(int argc, char** argv)
         if (*run_cmd) return oh::runCommand(run);
         if (*check_cmd) return oh::checkCommand(check_file, check_sets);
         if (*lmp_cmd) return oh::exportLammpsCommand(lmp);
+        if (*import_cmd) return oh::importLammpsCommand(import_dir, import_out);
         return oh::resumeCommand(resume_dir, resume_quiet);
     } catch (const oh::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

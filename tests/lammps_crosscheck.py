@@ -11,9 +11,11 @@ Cases (closed forms where there are any; tolerances stated at each check):
   slide_roll a disc launched sliding on the floor ends rolling at 2/3 of its speed (I = m r^2/2).
   box        orehold settles 200 discs in the small box; LAMMPS runs on from that packing: floor
              force = weight in both, side forces within 10 %, kinetic energy small in both; once
-             more with mpirun -np 2 (the deck is MPI-clean).
+             more with mpirun -np 2 (the deck is MPI-clean); import-lammps bins LAMMPS's wall
+             contacts into a walls.csv that agrees with orehold's.
 Exits 77 (skipped) where `lmp` is not installed.
 """
+import csv
 import json
 import math
 import os
@@ -168,6 +170,17 @@ def case_slide_roll():
     check(abs(ke / want - 1) < 0.01, f"slide_roll: LAMMPS KE {ke:.6g} J, rolling at 2/3 v0 gives {want:.6g} J/m (1 %)")
 
 
+def wall_totals(path):
+    """Normal force on each wall from a walls.csv: the sum of pressure x bin length (1 m thick)."""
+    rows = list(csv.DictReader(open(path)))
+    out = {}
+    for wall in {r["wall"] for r in rows}:
+        c = [float(r["centre_m"]) for r in rows if r["wall"] == wall]
+        width = c[1] - c[0]
+        out[wall] = round(sum(float(r["normal_pa"]) * width for r in rows if r["wall"] == wall), 4)
+    return out
+
+
 def case_box():
     runs = os.path.join(WORK, "box_run")
     sets = ['contact.rolling="none"', 'contact.slip_reset="spring_dashpot"', "output.vtk=false"]
@@ -193,6 +206,16 @@ def case_box():
     for side, col in (("left", "v_left_fx"), ("right", "v_right_fx")):
         check(abs(last[col] / oh[side][0] - 1) < 0.10, f"box: {side} wall force, LAMMPS within 10 % of orehold")
     check(ke < 1e-6 * weight * 0.1, f"box: LAMMPS kinetic energy {ke:.3g} J/m small (< 1e-6 weight x box width)")
+    # import-lammps bins the dumped wall contacts as orehold's sensors: each wall's total normal
+    # force (bins x length) is LAMMPS's own window mean (sampled every series_every, 1 %) and
+    # within the force tolerances of orehold's walls.csv.
+    imported = os.path.join(WORK, "box_import")
+    run([BIN, "import-lammps", folder, "--out", imported])
+    lmp_profile, oh_profile = wall_totals(os.path.join(imported, "walls.csv")), wall_totals(os.path.join(runs, "walls.csv"))
+    print(f"     box: walls.csv normal force per wall, LAMMPS {lmp_profile}, orehold {oh_profile} N/m")
+    for wall, col, tol in (("bottom", "v_bottom_fy", 0.05), ("left", "v_left_fx", 0.10), ("right", "v_right_fx", 0.10)):
+        check(abs(lmp_profile[wall] / abs(last[col]) - 1) < 0.01, f"box: import-lammps {wall} normal force = LAMMPS's window mean (1 %)")
+        check(abs(lmp_profile[wall] / oh_profile[wall] - 1) < tol, f"box: {wall} profile total, LAMMPS within {tol:.0%} of orehold")
     if shutil.which("mpirun"):
         mpi = os.path.join(WORK, "box_mpi")
         shutil.rmtree(mpi, ignore_errors=True)

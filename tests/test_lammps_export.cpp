@@ -3,11 +3,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <fmt/format.h>
 #include <regex>
 #include <sstream>
 
 #include "errors.h"
+#include "export/import_lammps.h"
 #include "export/lammps_deck.h"
 #include "export/lammps_mapping.h"
 #include "scenario/scenario.h"
@@ -127,4 +130,40 @@ TEST_CASE("What LAMMPS cannot express is refused or named")
     CHECK(slip_noted);
     CHECK_THROWS_AS(exportSmallBox({"particles.shape=\"polygon\""}, "none"), InputError);
     CHECK_THROWS_AS(exportSmallBox({"contact.damping_ratio=8.0"}, "none"), InputError);
+}
+
+TEST_CASE("import-lammps bins a dump's wall contacts as orehold's sensors do")
+{
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "orehold_import_lammps_test";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto write = [&](const char* name, const std::string& text) { std::ofstream(dir / name) << text; };
+    write("scenario.toml", "[particles]\nradius_min = \"5 mm\"\nradius_max = \"5 mm\"\nclasses = 1\ncount = 1\n"
+                           "[container]\nwidth = \"100 mm\"\nheight = \"200 mm\"\n[sensors]\nbins = 10\n");
+    write("in.orehold", "units si\ntimestep 1e-05\nvariable dump_step equal stride(20,40,10)\n");
+    // One disc on the floor at x = 15 mm (bin 1 of 10 mm), pushed down by 3 N/m then 1 N/m; the fix
+    // reports the force on the particle, +y from the floor, and 0.5 N/m along +x.
+    std::string dump;
+    for (const auto& [step, fy] : {std::pair{20, 3.0}, std::pair{30, 1.0}})
+        dump += fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff pp\n0 1\n0 1\n0 1\n"
+                            "ITEM: ATOMS id x y radius f_w_bottom[1] f_w_bottom[2] f_w_bottom[3] f_w_bottom[5] f_w_bottom[6] "
+                            "f_w_left[1] f_w_left[2] f_w_left[3] f_w_left[5] f_w_left[6] "
+                            "f_w_right[1] f_w_right[2] f_w_right[3] f_w_right[5] f_w_right[6]\n"
+                            "1 0.015 0.005 0.005 1 0.5 {} 0.015 0 0 0 0 0 0 0 0 0 0 0\n", step, fy);
+    write("dump.walls.orehold", dump);
+    double t_end = 0;
+    const WallSensors s = importLammpsWalls(dir.string(), &t_end);
+    CHECK(t_end == doctest::Approx(30e-5));
+    const WallProfile floor = s.profile(0, t_end);
+    REQUIRE(floor.normal_pa.size() == 10);
+    CHECK(floor.normal_pa[1] == doctest::Approx(2.0 / 0.01));  // mean 2 N/m over 10 mm x 1 m
+    CHECK(floor.shear_pa[1] == doctest::Approx(-0.5 / 0.01));  // the wall is pulled towards -x
+    CHECK(floor.contacts[1] == doctest::Approx(1.0));
+    CHECK(floor.window_s == doctest::Approx(20e-5));           // two snapshots of 10 steps
+    CHECK(floor.normal_pa[0] == 0.0);
+    CHECK(floor.normal_pa[2] == 0.0);
+    CHECK(s.profile(1, t_end).normal_force_n == 0.0);
+    write("dump.walls.orehold", dump.substr(0, dump.size() - 40));
+    CHECK_THROWS_AS(importLammpsWalls(dir.string(), &t_end), InputError);
+    std::filesystem::remove_all(dir);
 }

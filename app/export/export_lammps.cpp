@@ -51,7 +51,8 @@ int exportLammpsCommand(const ExportLammpsArgs& a)
 {
     if (!a.rolling_as.empty() && a.rolling_as != "none" && a.rolling_as != "sds")
         throw InputError(fmt::format("--rolling-as {}: unknown (allowed: none, sds)", a.rolling_as));
-    const ScenarioDef sc = loadScenario(a.file, a.sets);
+    std::string resolved;
+    const ScenarioDef sc = loadScenario(a.file, a.sets, &resolved);
     const bool from_run = !a.particles_csv.empty();
     Particles particles = from_run ? readParticlesCsv(a.particles_csv, sc.world.material.density_kg_m3) : scenarioParticles(sc);
     const World w(sc.world, std::move(particles), containerWalls(sc));
@@ -67,7 +68,9 @@ int exportLammpsCommand(const ExportLammpsArgs& a)
     const std::filesystem::path dir(a.out_dir);
     writeFileAtomically((dir / "data.orehold").string(), deck.data);
     writeFileAtomically((dir / "in.orehold").string(), deck.input);
-    fmt::print("{}: exported {} particles to {} (in.orehold, data.orehold): first run {} steps, window {} steps of {:.6g} s\n",
+    // What import-lammps reads the walls and bins from.
+    writeFileAtomically((dir / "scenario.toml").string(), "# " + a.file + " as exported (base files merged, --set applied)\n" + resolved);
+    fmt::print("{}: exported {} particles to {} (in.orehold, data.orehold, scenario.toml): first run {} steps, window {} steps of {:.6g} s\n",
                a.file, w.particles().size(), a.out_dir, deck.first_run_steps, deck.window_steps, w.timeStep());
     fmt::print("not exported or approximated:\n");
     for (const std::string& n : deck.notes) fmt::print("  - {}\n", n);

@@ -1,6 +1,7 @@
 #pragma once
-// `orehold export-lammps FILE --out DIR`: writes in.orehold and data.orehold (lammps_deck.h) and
-// prints what was not exported. Exit code 0, or InputError (2) for what cannot be exported.
+// `orehold export-lammps FILE --out DIR`: writes in.orehold and data.orehold (lammps_deck.h), the
+// scenario as exported (scenario.toml, for import-lammps), and prints what was not exported.
+// Exit code 0, or InputError (2) for what cannot be exported.
 #include <string>
 #include <vector>
 

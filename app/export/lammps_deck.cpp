@@ -57,13 +57,6 @@ ModelArgs modelArgs(const ContactLaw& law, double k_n, double mu, const RollingM
     return a;
 }
 
-std::string identifier(const std::string& name)
-{
-    std::string s;
-    for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-    return s;
-}
-
 RollingMap rollingMap(const ScenarioDef& sc, const ContactLaw& law, const std::string& as, std::vector<std::string>& notes)
 {
     const std::string& model = sc.world.contact.rolling;
@@ -115,7 +108,7 @@ void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::str
     notes.push_back("procedure.settle_energy (settle until still) -> not exported: the first run has a fixed length (--first-run)");
     if (std::isfinite(sc.container.sink_below_m)) notes.push_back("container.sink_below -> not exported: no particle is taken out");
     notes.push_back("walls -> approximated: fix wall/gran planes are infinite lines, orehold's box walls end at their corners");
-    notes.push_back("sensors (bins) -> not exported: dump.walls.orehold holds every wall contact's point and force at the end, to bin afterwards");
+    notes.push_back("sensors (bins) -> approximated: dump.walls.orehold holds the wall contacts every series_every of the window; orehold import-lammps bins them (orehold samples every step)");
     notes.push_back("time_step.max_overlap (blow-up check) -> not exported");
 }
 
@@ -204,7 +197,7 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
 
     std::vector<std::string> wall_ids, values;
     for (const WallDef& wd : w.walls()) {
-        const std::string id = identifier(wd.name);
+        const std::string id = lammpsWallId(wd.name);
         std::string plane;
         const bool vertical = wd.p0.x() == wd.p1.x();
         const double at = vertical ? wd.p0.x() : wd.p0.y();
@@ -231,10 +224,19 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
                      deck.series_every_steps, deck.window_steps);
     s += fmt::format("fix series all ave/time {0} 1 {0} {1} file series.orehold.txt\n", deck.series_every_steps, cols);
     s += fmt::format("fix window all ave/time 1 {} {} {} file walls.orehold.txt\n", deck.window_steps, total, cols);
-    std::string dump_cols = "id x y radius";
-    for (const std::string& id : wall_ids)
+    // The particles touching a wall, every `stride` steps of the window, for import-lammps to bin.
+    std::string dump_cols = "id x y radius", touching;
+    for (const std::string& id : wall_ids) {
         dump_cols += fmt::format(" f_w_{0}[1] f_w_{0}[2] f_w_{0}[3] f_w_{0}[5] f_w_{0}[6]", id);
-    s += fmt::format("dump walls all custom {} dump.walls.orehold {}\n", total, dump_cols);
+        touching += fmt::format("{}f_w_{}[1]", touching.empty() ? "" : "+", id);
+    }
+    const long long stride = std::min(deck.series_every_steps, deck.window_steps);
+    // The bound lies one stride past the end: LAMMPS 2021 stops with "Dump every variable returned a
+    // bad timestep" when stride() runs out before the run does.
+    s += fmt::format("variable wall_contact atom {}\nvariable dump_step equal stride({},{},{})\n", touching,
+                     deck.first_run_steps + stride, total + stride, stride);
+    s += fmt::format("dump walls all custom {} dump.walls.orehold {}\n", stride, dump_cols);
+    s += "dump_modify walls every v_dump_step thresh v_wall_contact > 0 format float %.17g\n";
     s += fmt::format("thermo {}\nthermo_style custom step time atoms {}\nthermo_modify lost error\n\n", deck.series_every_steps, cols);
     s += fmt::format("run {}\nrun {} pre no post no\nwrite_restart restart.orehold noinit\n", deck.first_run_steps, deck.window_steps);
     return deck;

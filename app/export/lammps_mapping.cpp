@@ -1,5 +1,6 @@
 #include "export/lammps_mapping.h"
 
+#include <cctype>
 #include <cmath>
 
 namespace oh {
@@ -20,6 +21,13 @@ double tsujiArgumentForDampingRatio(double zeta)
         (tsujiPrefactor(mid) > target ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
+}
+
+std::string lammpsWallId(const std::string& name)
+{
+    std::string s;
+    for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return s;
 }
 
 double lammpsDiscDensity(double mass_kg_m, double radius_m)

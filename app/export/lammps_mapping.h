@@ -17,6 +17,8 @@
 // there, only the polynomial's argument. The tangential dashpot is `xgammat` times the normal one,
 // so xgammat = zeta_t sqrt(kappa) / zeta_n (orehold: C_t = 2 zeta_t sqrt(m_eff kappa K_n)).
 
+#include <string>
+
 namespace oh {
 
 /// LAMMPS's Tsuji polynomial: the dashpot prefactor a for the `hooke` damping argument e.
@@ -25,6 +27,10 @@ double tsujiPrefactor(double e);
 /// The `hooke` damping argument e for which tsujiPrefactor(e) = 2 zeta; NaN where 2 zeta is
 /// outside tsujiPrefactor's range on [-0.5, 1] (zeta in [1.5e-4, 5.66]).
 double tsujiArgumentForDampingRatio(double zeta);
+
+/// The LAMMPS name part for an orehold wall: its name with every character but letters, digits and
+/// '_' made '_'. The deck's fix for wall "bottom" is w_bottom, its dump columns f_w_bottom[...].
+std::string lammpsWallId(const std::string& name);
 
 /// The density to write in a LAMMPS 2021 data file for a disc of mass m_kg_m (kg/m) and radius r.
 double lammpsDiscDensity(double mass_kg_m, double radius_m);

@@ -24,10 +24,17 @@ std::string csvField(const std::string& text)
 
 std::string wallProfileCsv(const World& w, const WallSensors& s, double t_s)
 {
+    std::vector<std::string> names;
+    for (const WallDef& wd : w.walls()) names.push_back(wd.name);
+    return wallProfileCsv(names, s, t_s);
+}
+
+std::string wallProfileCsv(const std::vector<std::string>& wall_names, const WallSensors& s, double t_s)
+{
     std::string out = "wall,bin,centre_m,normal_pa,shear_pa,contacts,window_s\n";
     for (size_t k = 0; k < s.wallCount(); ++k) {
         const WallProfile p = s.profile(int(k), t_s);
-        const std::string name = csvField(w.walls()[k].name);
+        const std::string name = csvField(wall_names[k]);
         for (size_t b = 0; b < p.centre_m.size(); ++b)
             fmt::format_to(std::back_inserter(out), "{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
                            name, b, p.centre_m[b], p.normal_pa[b], p.shear_pa[b], p.contacts[b],

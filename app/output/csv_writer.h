@@ -12,6 +12,8 @@ namespace oh {
 /// Every bin of every wall: wall,bin,centre_m,normal_pa,shear_pa,contacts,window_s
 /// (the sensors' means over their window up to t_s; see wall_sensors.h).
 std::string wallProfileCsv(const World& w, const WallSensors& s, double t_s);
+/// The same for walls given by name (in the sensors' order).
+std::string wallProfileCsv(const std::vector<std::string>& wall_names, const WallSensors& s, double t_s);
 
 /// One row per particle: id,x_m,y_m,vx_m_s,vy_m_s,angle_rad,omega_rad_s,radius_m,mass_kg_m,contacts
 std::string particleStateCsv(const World& w);
