@@ -41,6 +41,8 @@ int main(int argc, char** argv)
     lmp_cmd->add_option("--particles", lmp.particles_csv, "start from a run's particles.csv instead of the fill lattice")
         ->check(CLI::ExistingFile);
     lmp_cmd->add_option("--rolling-as", lmp.rolling_as, "the paper's rotation cap has no LAMMPS model: none or sds");
+    lmp_cmd->add_option("--3d-slab", lmp.slab_m, "a slab of spheres this thick (m), periodic along z, instead of 2D discs")
+        ->check(CLI::PositiveNumber);
     lmp_cmd->add_option("--first-run", lmp.first_run_s, "simulated seconds before the measuring window")
         ->check(CLI::NonNegativeNumber);
 

@@ -13,6 +13,7 @@ Cases (closed forms where there are any; tolerances stated at each check):
              force = weight in both, side forces within 10 %, kinetic energy small in both; once
              more with mpirun -np 2 (the deck is MPI-clean); import-lammps bins LAMMPS's wall
              contacts into a walls.csv that agrees with orehold's.
+  slab       --3d-slab: 120 spheres poured in LAMMPS; the walls carry the slab's weight per metre.
 Exits 77 (skipped) where `lmp` is not installed.
 """
 import csv
@@ -228,13 +229,34 @@ def case_box():
         print("     box: mpirun not installed, the MPI run is left out")
 
 
+def case_slab():
+    # 60 of the small box's discs as a 21 mm slab (two layers, 120 spheres) poured and settled
+    # 0.6 s in LAMMPS: the walls carry the slab's weight per metre, the pile comes to rest.
+    sets = ["particles.count=60", 'sensors.window="0.05 s"']
+    folder = os.path.join(WORK, "slab")
+    run([BIN, "export-lammps", SMALL_BOX, "--out", folder, "--rolling-as", "none", "--3d-slab", "0.021",
+         "--first-run", "0.6"] + [a for s_ in sets for a in ("--set", s_)])
+    log = lammps(folder)
+    mass = float(re.search(r"120 particles, total mass ([-+0-9.eE]+) kg per metre", log).group(1))
+    with open(os.path.join(folder, "data.orehold")) as f:
+        atoms = [l.split() for l in f.read().split("Atoms # sphere")[1].split("Velocities")[0].strip().splitlines()]
+    want = sum(math.pi / 6 * float(a[2]) ** 3 * float(a[3]) for a in atoms) / 0.021
+    check(abs(mass / want - 1) < 1e-9, f"slab: mass per metre {mass:.6g} kg/m = sum of (4/3) pi r^3 rho / thickness")
+    last = table(os.path.join(folder, "walls.orehold.txt"))[-1]
+    vertical = -sum(last[f"v_{w}_fy"] for w in ("bottom", "left", "right"))
+    print(f"     slab: weight {mass * 9.81:.6g} N/m; floor {-last['v_bottom_fy']:.6g}, left {last['v_left_fx']:.6g}, "
+          f"right {last['v_right_fx']:.6g} N/m; KE {last['v_ke']:.3g} J/m")
+    check(abs(vertical / (mass * 9.81) - 1) < 0.01, f"slab: vertical wall forces {vertical:.6g} N/m = weight per metre within 1 %")
+    check(last["v_ke"] < 1e-5 * mass * 9.81 * 0.1, f"slab: kinetic energy {last['v_ke']:.3g} J/m small (< 1e-5 weight x box width)")
+
+
 if __name__ == "__main__":
     if shutil.which("lmp") is None:
         print("skipped: LAMMPS (lmp) is not installed; apt-get install lammps (tools/setup does)")
         sys.exit(77)
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
-    for case in (case_bounce, case_head_on, case_slide_roll, case_box):
+    for case in (case_bounce, case_head_on, case_slide_roll, case_box, case_slab):
         case()
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")

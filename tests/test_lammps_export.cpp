@@ -27,13 +27,14 @@ struct Exported {
     LammpsDeck deck;
 };
 
-Exported exportSmallBox(std::vector<std::string> sets, const std::string& rolling_as = "")
+Exported exportSmallBox(std::vector<std::string> sets, const std::string& rolling_as = "", double slab_m = 0)
 {
     ScenarioDef sc = loadScenario(kSmallBox, sets);
     World w(sc.world, scenarioParticles(sc), containerWalls(sc));
     LammpsExportOptions opt;
     opt.rolling_as = rolling_as;
     opt.first_run_s = 0.1;
+    opt.slab_m = slab_m;
     LammpsDeck deck = lammpsDeck(sc, w, opt);
     return {std::move(sc), std::move(w), std::move(deck)};
 }
@@ -140,7 +141,7 @@ TEST_CASE("import-lammps bins a dump's wall contacts as orehold's sensors do")
     auto write = [&](const char* name, const std::string& text) { std::ofstream(dir / name) << text; };
     write("scenario.toml", "[particles]\nradius_min = \"5 mm\"\nradius_max = \"5 mm\"\nclasses = 1\ncount = 1\n"
                            "[container]\nwidth = \"100 mm\"\nheight = \"200 mm\"\n[sensors]\nbins = 10\n");
-    write("in.orehold", "units si\ntimestep 1e-05\nvariable dump_step equal stride(20,40,10)\n");
+    write("in.orehold", "units si\nvariable slab_thickness equal 1\ntimestep 1e-05\nvariable dump_step equal stride(20,40,10)\n");
     // One disc on the floor at x = 15 mm (bin 1 of 10 mm), pushed down by 3 N/m then 1 N/m; the fix
     // reports the force on the particle, +y from the floor, and 0.5 N/m along +x.
     std::string dump;
@@ -166,4 +167,35 @@ TEST_CASE("import-lammps bins a dump's wall contacts as orehold's sensors do")
     write("dump.walls.orehold", dump.substr(0, dump.size() - 40));
     CHECK_THROWS_AS(importLammpsWalls(dir.string(), &t_end), InputError);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("--3d-slab: layers of spheres along z, per-metre outputs, Hertz contacts")
+{
+    // 5 mm largest radius: layers 10.5 mm apart, two in 21 mm; the second mirrored about x = 50 mm.
+    const Exported x = exportSmallBox({}, "none", 0.021);
+    const Particles& p = x.world.particles();
+    CHECK(x.deck.data.find(fmt::format("\n{} atoms\n", 2 * p.size())) != std::string::npos);
+    CHECK(x.deck.data.find("0 0.021000000000000001 zlo zhi") != std::string::npos);
+    std::istringstream data(x.deck.data.substr(x.deck.data.find("Atoms # sphere")));
+    std::string line;
+    std::getline(data, line), std::getline(data, line);
+    for (size_t k = 0; k < 2 * p.size(); ++k) {
+        int id, type;
+        double diameter, density, px, py, pz;
+        data >> id >> type >> diameter >> density >> px >> py >> pz;
+        const size_t i = k % p.size();
+        CHECK(density == 3000.0);  // true spheres
+        CHECK(diameter == doctest::Approx(2.0 * p.radius[i]));
+        CHECK(px == doctest::Approx(k < p.size() ? p.pos[i].x() : 0.1 - p.pos[i].x()).epsilon(1e-12));
+        CHECK(pz == doctest::Approx(k < p.size() ? 0.00525 : 0.01575).epsilon(1e-12));
+    }
+    const std::string& in = x.deck.input;
+    CHECK(in.find("dimension 3\n") != std::string::npos);
+    CHECK(in.find("variable slab_thickness equal 0.021000000000000001\n") != std::string::npos);
+    CHECK(in.find("enforce2d") == std::string::npos);
+    CHECK(in.find("fix integrate all nve/sphere\n") != std::string::npos);
+    CHECK(in.find("variable bottom_fy equal -c_w_bottom_sum[2]/v_slab_thickness") != std::string::npos);
+    // Tsuji's damping at orehold's restitution: critical damping, e = exp(-2).
+    CHECK(in.find(fmt::format("pair_coeff * * hertz/material 10000000 {:.10g} 0.3 damping tsuji", std::exp(-2.0))) != std::string::npos);
+    CHECK_THROWS_AS(exportSmallBox({}, "sds", 0.021), InputError);
 }

@@ -58,6 +58,7 @@ int exportLammpsCommand(const ExportLammpsArgs& a)
     const World w(sc.world, std::move(particles), containerWalls(sc));
     LammpsExportOptions opt;
     opt.rolling_as = a.rolling_as;
+    opt.slab_m = a.slab_m;
     opt.first_run_s = a.first_run_s >= 0 ? a.first_run_s
                                          : sc.procedure.run_after_s + (from_run ? 0.0 : sc.procedure.settle_max_s);
     const LammpsDeck deck = lammpsDeck(sc, w, opt);

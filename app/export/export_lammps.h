@@ -13,6 +13,7 @@ struct ExportLammpsArgs {
     std::string out_dir;
     std::string particles_csv;  ///< a run's particles.csv to start from instead of the fill lattice
     std::string rolling_as;     ///< "", "none", "sds"
+    double slab_m = 0;          ///< --3d-slab THICKNESS (m); 0: 2D
     double first_run_s = -1;    ///< < 0: settle_max + run_after from the lattice, run_after from a run's state
 };
 

@@ -24,15 +24,23 @@ std::string readText(const std::string& path)
     return ss.str();
 }
 
-/// The deck's time step and dump stride (steps between snapshots), as export-lammps wrote them.
-std::pair<double, long long> deckTiming(const std::string& path)
+struct DeckFacts {
+    double dt_s;
+    long long stride;     ///< steps between dump snapshots
+    double thickness_m;   ///< 1 for 2D discs, the slab's for --3d-slab
+};
+
+/// What import needs from the deck, as export-lammps wrote it.
+DeckFacts deckFacts(const std::string& path)
 {
     const std::string deck = readText(path);
-    std::smatch dt, stride;
+    std::smatch dt, stride, slab;
     if (!std::regex_search(deck, dt, std::regex(R"(\ntimestep (\S+)\n)")) ||
-        !std::regex_search(deck, stride, std::regex(R"(variable dump_step equal stride\(\d+,\d+,(\d+)\))")))
-        throw InputError(fmt::format("{}: no `timestep` or `variable dump_step` line (not a deck of orehold export-lammps)", path));
-    return {std::stod(dt[1]), std::stoll(stride[1])};
+        !std::regex_search(deck, stride, std::regex(R"(variable dump_step equal stride\(\d+,\d+,(\d+)\))")) ||
+        !std::regex_search(deck, slab, std::regex(R"(\nvariable slab_thickness equal (\S+)\n)")))
+        throw InputError(fmt::format("{}: no `timestep`, `variable dump_step` or `variable slab_thickness` line (not a deck "
+                                     "of orehold export-lammps)", path));
+    return {std::stod(dt[1]), std::stoll(stride[1]), std::stod(slab[1])};
 }
 
 } // namespace
@@ -42,7 +50,9 @@ WallSensors importLammpsWalls(const std::string& dir, double* window_end_s)
     const std::filesystem::path d(dir);
     const ScenarioDef sc = loadScenario((d / "scenario.toml").string(), {});
     const std::vector<WallDef> walls = containerWalls(sc);
-    const auto [dt, stride] = deckTiming((d / "in.orehold").string());
+    const DeckFacts deck = deckFacts((d / "in.orehold").string());
+    const double dt = deck.dt_s;
+    const long long stride = deck.stride;
     WallSensors sensors(walls, sc.sensors.walls);
 
     const std::string path = (d / "dump.walls.orehold").string();
@@ -92,9 +102,9 @@ WallSensors importLammpsWalls(const std::string& dir, double* window_end_s)
             for (double x; rs >> x;) v.push_back(x);
             if (v.size() != cols.size()) fail(fmt::format("{} values for {} columns", v.size(), cols.size()));
             for (size_t k = 0; k < walls.size(); ++k)
-                if (v[wc[k].flag] > 0)  // the fix gives the force on the particle; the wall gets minus it
+                if (v[wc[k].flag] > 0)  // the fix gives the force on the particle; the wall gets minus it, per metre
                     sensors.add(int(k), walls[k].p0, walls[k].p1, Vec2(v[cx], v[cy]), Vec2(v[wc[k].cx], v[wc[k].cy]),
-                                -Vec2(v[wc[k].fx], v[wc[k].fy]));
+                                -Vec2(v[wc[k].fx], v[wc[k].fy]) / deck.thickness_m);
         }
     }
     if (first < 0) throw InputError(fmt::format("{}: no snapshot (did LAMMPS run the deck to its end?)", path));

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "contact_law/damping.h"
+#include "contact_law/restitution.h"
 #include "errors.h"
 #include "export/lammps_mapping.h"
 
@@ -38,18 +39,26 @@ std::string sdsArgs(const RollingMap& r, double k_n, double mean_r, double mean_
     return fmt::format("rolling sds {:.10g} {:.10g} {:.10g}", k_roll, c_r / (r_eff * r_eff), r.mu_r);
 }
 
-ModelArgs modelArgs(const ContactLaw& law, double k_n, double mu, const RollingMap& roll, double mean_r,
-                    double mean_m, bool wall)
+/// The 2D discs' linear law, or for a 3D slab the Hertz sphere contact of the same material with
+/// Tsuji's damping at orehold's restitution (Tsuji's polynomial is made for that pairing).
+ModelArgs modelArgs(const ScenarioDef& sc, const ContactLaw& law, double k_n, double mu, const RollingMap& roll,
+                    double mean_r, double mean_m, bool wall, bool slab)
 {
     ModelArgs a;
-    if (law.zeta_n > 0) {
+    const MaterialDef& m = sc.world.material;
+    if (slab && law.zeta_n > 0)
+        a.normal_damping = fmt::format("hertz/material {:.10g} {:.10g} {:.10g} damping tsuji", m.youngs_modulus_pa,
+                                       clampedRestitution(law.zeta_n), m.poisson_ratio);
+    else if (slab)
+        a.normal_damping = fmt::format("hertz/material {:.10g} 0 {:.10g} damping velocity", m.youngs_modulus_pa, m.poisson_ratio);
+    else if (law.zeta_n > 0)
         a.normal_damping = fmt::format("hooke {:.10g} {:.10g} damping tsuji", k_n, tsujiArgumentForDampingRatio(law.zeta_n));
-    } else {
+    else
         a.normal_damping = fmt::format("hooke {:.10g} 0 damping velocity", k_n);
-    }
     if (law.friction) {
         const double x_gamma_t = law.zeta_n > 0 ? law.zeta_t * std::sqrt(law.kappa) / law.zeta_n : 0.0;
-        a.tangential = fmt::format("tangential linear_history {:.10g} {:.10g} {:.10g}", law.kappa * k_n, x_gamma_t, mu);
+        a.tangential = slab ? fmt::format("tangential mindlin NULL {:.10g} {:.10g}", x_gamma_t, mu)
+                            : fmt::format("tangential linear_history {:.10g} {:.10g} {:.10g}", law.kappa * k_n, x_gamma_t, mu);
     } else {
         a.tangential = "tangential linear_nohistory 0 0";
     }
@@ -120,6 +129,15 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
     checkExportable(sc, w, deck.notes);
     const ContactLaw& law = w.law();
     const RollingMap roll = rollingMap(sc, law, opt.rolling_as, deck.notes);
+    const bool slab = opt.slab_m > 0;
+    if (slab && roll.on)
+        throw InputError(fmt::format("{}: --3d-slab with rolling resistance: not exported (allowed: contact.rolling = "
+                                     "\"none\" or --rolling-as none)", sc.file));
+    if (slab) {
+        deck.notes.push_back("--3d-slab: the contact law -> approximated: Hertz spheres of the same E and nu (hertz/material, "
+                             "mindlin), Tsuji damping at orehold's restitution; the walls take the particles' material in LAMMPS");
+        deck.notes.push_back("--3d-slab: the 2D particles -> layers of spheres along z (periodic), every other layer mirrored left to right");
+    }
     const Particles& p = w.particles();
     const double dt = w.timeStep();
 
@@ -140,34 +158,54 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
     deck.series_every_steps = std::max(1LL, stepsFor(sc.output.series_every_s, dt));
     const long long total = deck.first_run_steps + deck.window_steps;
 
-    // Data file: atom_style sphere, one atom type; velocities and spins carried over.
+    // Data file: atom_style sphere, one atom type; velocities and spins carried over. A slab repeats
+    // the section in layers one lattice cell apart, every other one mirrored so that the layers'
+    // columns do not line up.
+    const int layers = slab ? std::max(1, int(opt.slab_m / (2.1 * r_max))) : 1;
+    const double x_mid = 0.5 * (x0 + x1);
     std::string& d = deck.data;
-    d = fmt::format("LAMMPS data file: {} ({}), from orehold export-lammps; density = m / ((4/3) pi r^3), see in.orehold\n\n",
+    d = fmt::format("LAMMPS data file: {} ({}), from orehold export-lammps; see in.orehold for the density\n\n",
                     sc.title, sc.file);
-    d += fmt::format("{} atoms\n1 atom types\n\n", p.size());
+    d += fmt::format("{} atoms\n1 atom types\n\n", p.size() * size_t(layers));
     d += fmt::format("{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\nAtoms # sphere\n\n",
-                     x0 - margin, x1 + margin, y0 - margin, y1 + margin, -margin, margin);
-    for (size_t i = 0; i < p.size(); ++i)
-        d += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, 2.0 * p.radius[i],
-                         lammpsDiscDensity(p.mass[i], p.radius[i]), p.pos[i].x(), p.pos[i].y());
-    d += "\nVelocities\n\n";
-    for (size_t i = 0; i < p.size(); ++i)
-        d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, p.vel[i].x(), p.vel[i].y(), p.omega[i]);
+                     x0 - margin, x1 + margin, y0 - margin, y1 + margin, slab ? 0.0 : -margin, slab ? opt.slab_m : margin);
+    std::string vel;
+    for (int k = 0; k < layers; ++k)
+        for (size_t i = 0; i < p.size(); ++i) {
+            const size_t id = size_t(k) * p.size() + i + 1;
+            const double x = k % 2 ? 2.0 * x_mid - p.pos[i].x() : p.pos[i].x(), vx = k % 2 ? -p.vel[i].x() : p.vel[i].x();
+            const double density = slab ? sc.world.material.density_kg_m3 : lammpsDiscDensity(p.mass[i], p.radius[i]);
+            d += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", id, 2.0 * p.radius[i], density, x,
+                             p.pos[i].y(), slab ? (k + 0.5) * opt.slab_m / layers : 0.0);
+            vel += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", id, vx, p.vel[i].y(), k % 2 ? -p.omega[i] : p.omega[i]);
+        }
+    d += "\nVelocities\n\n" + vel;
 
-    const ModelArgs pp = modelArgs(law, law.k_n_pp, law.mu_pp, roll, mean_r, mean_m, false);
-    const ModelArgs pw = modelArgs(law, law.k_n_pw, law.mu_pw, roll, mean_r, mean_m, true);
+    const ModelArgs pp = modelArgs(sc, law, law.k_n_pp, law.mu_pp, roll, mean_r, mean_m, false, slab);
+    const ModelArgs pw = modelArgs(sc, law, law.k_n_pw, law.mu_pw, roll, mean_r, mean_m, true, slab);
 
     std::string& s = deck.input;
     s = fmt::format("# in.orehold: {} ({}), written by orehold export-lammps for LAMMPS 29 Sep 2021.\n", sc.title, sc.file);
     s += "# Run: lmp -in in.orehold (or mpirun -np N lmp -in in.orehold), in this folder.\n#\n";
-    s += "# Units: units si, dimension 2. orehold is per metre of thickness; LAMMPS's 2D discs carry no thickness,\n"
+    if (slab)
+        s += fmt::format("# --3d-slab: a slab {:.6g} m thick (z periodic) of {} layers of spheres, true masses (4/3) pi r^3 rho.\n"
+                         "# Forces, energies and masses in the outputs are divided by the thickness: per metre, as orehold's.\n",
+                         opt.slab_m, layers);
+    else
+        s += "# Units: units si, dimension 2. orehold is per metre of thickness; LAMMPS's 2D discs carry no thickness,\n"
          "# so the numbers are used as they are: mass kg := kg/m, force N := N/m, stiffness N/m := N/m per m,\n"
          "# dashpot N s/m := N s/m per m, energy J := J/m. LAMMPS 2021 computes a disc's mass as (4/3) pi r^3 rho even\n"
          "# in 2D, so data.orehold's density is m / ((4/3) pi r^3) with m = pi r^2 rho_orehold (x 1 m); the deck prints\n"
-         "# the total mass to compare. fix nve/sphere disc: I = m r^2 / 2, as orehold's discs.\n#\n";
-    s += fmt::format("# Contact law (orehold -> pair_style granular; fix wall/gran for the walls):\n"
+         "# the total mass to compare. fix nve/sphere disc: I = m r^2 / 2, as orehold's discs.\n";
+    s += "#\n";
+    if (slab)
+        s += fmt::format("# Contact law of the slab (pair_style granular; fix wall/gran for the walls): hertz/material with\n"
+                         "#   orehold's E = {:.10g} Pa and nu = {:.10g}; damping tsuji at orehold's restitution e = {:.10g} (zeta = {:.10g});\n"
+                         "#   tangential mindlin (K_t from E, nu), dashpot xgammat and friction as in 2D, below; time step orehold's.\n",
+                         sc.world.material.youngs_modulus_pa, sc.world.material.poisson_ratio, clampedRestitution(law.zeta_n), law.zeta_n);
+    s += fmt::format("# Contact law (orehold -> pair_style granular; fix wall/gran for the walls){}:\n"
                      "#   K_n = {:.10g} N/m per m particle-particle, {:.10g} wall (linear, {}) -> hooke K_n\n",
-                     law.k_n_pp, law.k_n_pw, sc.world.contact.normal);
+                     slab ? ", for 2D discs" : "", law.k_n_pp, law.k_n_pw, sc.world.contact.normal);
     if (law.zeta_n > 0)
         s += fmt::format("#   dashpot C = 2 zeta sqrt(m_eff K), zeta = {:.10g} -> damping tsuji, C = a(e) sqrt(m_eff K), with the hooke\n"
                          "#   argument e = {:.10g}: a(e) = 1.2728 - 4.2783 e + 11.087 e^2 - 22.348 e^3 + 27.467 e^4 - 18.022 e^5\n"
@@ -187,11 +225,13 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
          "# `run`, every write_restart without noinit), so a second plain run changes the wall damping. This deck inits\n"
          "# once: the window runs with `pre no post no` and the restart is written with noinit. Keep it so when editing.\n\n";
 
-    s += "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\ncomm_modify vel yes\n";
+    s += fmt::format("units si\ndimension {}\natom_style sphere\natom_modify map array\nboundary f f p\ncomm_modify vel yes\n",
+                     slab ? 3 : 2);
+    s += fmt::format("variable slab_thickness equal {:.17g}\n", slab ? opt.slab_m : 1.0);
     s += "read_data data.orehold\n";
     s += fmt::format("neighbor {:.10g} bin\nneigh_modify delay 0 every 1 check yes\ntimestep {:.17g}\n\n", r_min, dt);
     s += fmt::format("pair_style granular\npair_coeff * * {} {}{} limit_damping\n\n", pp.normal_damping, pp.tangential, pp.rolling);
-    s += "fix integrate all nve/sphere disc\nfix plane all enforce2d\n";
+    s += slab ? "fix integrate all nve/sphere\n" : "fix integrate all nve/sphere disc\nfix plane all enforce2d\n";
     const Vec2 g = w.gravity();
     if (g.norm() > 0) s += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} 0\n", g.norm(), g.x() / g.norm(), g.y() / g.norm());
 
@@ -208,16 +248,21 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
         s += fmt::format("fix w_{0} all wall/gran granular {1} {2}{3} limit_damping {4} contacts\n", id, pw.normal_damping,
                          pw.tangential, pw.rolling, plane);
         s += fmt::format("compute w_{0}_sum all reduce sum f_w_{0}[2] f_w_{0}[3]\n", id);
-        // Force on the wall = minus the force on the particles (N/m per metre of thickness).
-        s += fmt::format("variable {0}_fx equal -c_w_{0}_sum[1]\nvariable {0}_fy equal -c_w_{0}_sum[2]\n", id);
+        // Force on the wall = minus the force on the particles, per metre of thickness (N/m).
+        s += fmt::format("variable {0}_fx equal -c_w_{0}_sum[1]/v_slab_thickness\n"
+                         "variable {0}_fy equal -c_w_{0}_sum[2]/v_slab_thickness\n", id);
         wall_ids.push_back(id);
         values.push_back(fmt::format("v_{0}_fx v_{0}_fy", id));
     }
-    s += "\n# Kinetic energy, translational + rotational (I = m r^2 / 2; compute erotate/sphere assumes spheres).\n";
-    s += "compute ke_t all ke\ncompute spin all property/atom radius omegaz\n"
-         "variable erot_atom atom 0.25*mass*c_spin[1]*c_spin[1]*c_spin[2]*c_spin[2]\n"
-         "compute erot all reduce sum v_erot_atom\nvariable ke equal c_ke_t+c_erot\nvariable mass_total equal mass(all)\n";
-    s += "print \"orehold: $(count(all)) particles, total mass ${mass_total} kg (orehold: kg/m)\"\n\n";
+    // Kinetic energy, translational + rotational: compute erotate/sphere takes I = (2/5) m r^2, right
+    // for spheres only; discs (I = m r^2 / 2) get their own sum.
+    s += "\ncompute ke_t all ke\n";
+    s += slab ? "compute erot all erotate/sphere\n"
+              : "compute spin all property/atom radius omegaz\n"
+                "variable erot_atom atom 0.25*mass*c_spin[1]*c_spin[1]*c_spin[2]*c_spin[2]\n"
+                "compute erot all reduce sum v_erot_atom\n";
+    s += "variable ke equal (c_ke_t+c_erot)/v_slab_thickness\nvariable mass_total equal mass(all)/v_slab_thickness\n";
+    s += "print \"orehold: $(count(all)) particles, total mass ${mass_total} kg per metre of thickness\"\n\n";
     std::string cols = "v_ke";
     for (const std::string& v : values) cols += " " + v;
     s += fmt::format("# series.orehold.txt: every {} steps; walls.orehold.txt: the mean over the last {} steps (the window).\n",

@@ -17,6 +17,9 @@ struct LammpsExportOptions {
     /// "none" drops rolling resistance, "sds" maps it to `rolling sds` (README.md).
     std::string rolling_as;
     double first_run_s = 0;  ///< simulated time of the deck's first run, before the window
+    /// --3d-slab: > 0 makes the section a slab of spheres this thick (m), periodic along the ship's
+    /// length (z), with Hertz contacts of the same material (README.md); 0: 2D discs.
+    double slab_m = 0;
 };
 
 struct LammpsDeck {
