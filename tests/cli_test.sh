@@ -22,6 +22,15 @@ grep -q -- "--rolling-as" "$work/lammps.txt" || fail "export-lammps message: $(c
   || fail "export-lammps --rolling-as none exited $?"
 [ -f "$work/lammps/in.orehold" ] && [ -f "$work/lammps/data.orehold" ] || fail "export-lammps wrote no deck"
 grep -q "particles.fill = layers -> not exported" "$work/lammps.txt" || fail "export-lammps did not name the layered fill"
+# --particles: a subnormal spin (as settled runs write) reads; a word where a number belongs is exit 2.
+printf 'id,x_m,y_m,vx_m_s,vy_m_s,angle_rad,omega_rad_s,radius_m,mass_kg_m,contacts\n0,0.05,0.01,0,0,0,5.9e-323,0.005,0,0\n' > "$work/p.csv"
+"$bin" export-lammps "$src/scenarios/tutorial/small_box.toml" --out "$work/lammps_p" --rolling-as none --particles "$work/p.csv" \
+  > /dev/null || fail "export-lammps --particles with a subnormal exited $?"
+grep -q "^1 atoms" "$work/lammps_p/data.orehold" || fail "export-lammps --particles: not one atom"
+sed -i 's/5.9e-323/fast/' "$work/p.csv"
+"$bin" export-lammps "$src/scenarios/tutorial/small_box.toml" --out "$work/lammps_p" --rolling-as none --particles "$work/p.csv" \
+  2> "$work/p.txt"; rc=$?
+[ $rc -eq 2 ] && grep -q "p.csv:2: 'fast' is not a number" "$work/p.txt" || fail "bad particles.csv: rc $rc, $(cat "$work/p.txt")"
 
 "$bin" run "$src/scenarios/paper/static_box.toml" --set particles.count=1200 --out "$work/run" --quiet &
 pid=$!

@@ -13,6 +13,7 @@ Cases (closed forms where there are any; tolerances stated at each check):
              force = weight in both, side forces within 10 %, kinetic energy small in both; once
              more with mpirun -np 2 (the deck is MPI-clean); import-lammps bins LAMMPS's wall
              contacts into a walls.csv that agrees with orehold's.
+  hold       the tutorial hold section (segments as region half-planes): the walls carry the weight.
   slab       --3d-slab: 120 spheres poured in LAMMPS; the walls carry the slab's weight per metre.
 Exits 77 (skipped) where `lmp` is not installed.
 """
@@ -229,6 +230,24 @@ def case_box():
         print("     box: mpirun not installed, the MPI run is left out")
 
 
+def case_hold():
+    # The tutorial hold section (convex: region half-planes), 100 discs poured and settled 0.5 s.
+    folder = os.path.join(WORK, "hold")
+    run([BIN, "export-lammps", os.path.join(SRC, "scenarios", "tutorial", "hold_section.toml"), "--out", folder,
+         "--rolling-as", "none", "--first-run", "0.5", "--set", "particles.count=100", "--set", 'sensors.window="0.05 s"'])
+    log = lammps(folder)
+    weight = float(re.search(r"100 particles, total mass ([-+0-9.eE]+) kg per metre", log).group(1)) * 9.81
+    last = table(os.path.join(folder, "walls.orehold.txt"))[-1]
+    walls = [c[2:-3] for c in last if c.endswith("_fy")]
+    vertical = -sum(last[f"v_{w}_fy"] for w in walls)
+    check(abs(vertical / weight - 1) < 0.01, f"hold: vertical wall forces {vertical:.6g} N/m = weight {weight:.6g} N/m within 1 %")
+    imported = os.path.join(WORK, "hold_import")
+    run([BIN, "import-lammps", folder, "--out", imported])
+    floor = wall_totals(os.path.join(imported, "walls.csv"))["inner_bottom"]
+    check(abs(floor / -last["v_inner_bottom_fy"] - 1) < 0.01,
+          f"hold: import-lammps inner_bottom normal force {floor:.6g} = LAMMPS's window mean {-last['v_inner_bottom_fy']:.6g} N/m (1 %)")
+
+
 def case_slab():
     # 60 of the small box's discs as a 21 mm slab (two layers, 120 spheres) poured and settled
     # 0.6 s in LAMMPS: the walls carry the slab's weight per metre, the pile comes to rest.
@@ -256,7 +275,7 @@ if __name__ == "__main__":
         sys.exit(77)
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
-    for case in (case_bounce, case_head_on, case_slide_roll, case_box, case_slab):
+    for case in (case_bounce, case_head_on, case_slide_roll, case_box, case_hold, case_slab):
         case()
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")

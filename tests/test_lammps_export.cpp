@@ -199,3 +199,33 @@ TEST_CASE("--3d-slab: layers of spheres along z, per-metre outputs, Hertz contac
     CHECK(in.find(fmt::format("pair_coeff * * hertz/material 10000000 {:.10g} 0.3 damping tsuji", std::exp(-2.0))) != std::string::npos);
     CHECK_THROWS_AS(exportSmallBox({}, "sds", 0.021), InputError);
 }
+
+TEST_CASE("A convex hold section exports as region half-planes; a ridge in the floor is refused")
+{
+    const std::string hold = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/tutorial/hold_section.toml";
+    ScenarioDef sc = loadScenario(hold, {"particles.count=100"});
+    World w(sc.world, scenarioParticles(sc), containerWalls(sc));
+    LammpsExportOptions opt;
+    opt.rolling_as = "none";
+    const LammpsDeck deck = lammpsDeck(sc, w, opt);
+    // hopper_left runs from (0, 60 mm) down to (80 mm, 0): its inner normal is (0.6, 0.8).
+    std::smatch m;
+    REQUIRE(std::regex_search(deck.input, m, std::regex(R"(region r_hopper_left plane 0 0.059999999999999998 0 (\S+) (\S+) 0\n)")));
+    CHECK(std::stod(m[1]) == doctest::Approx(0.6));
+    CHECK(std::stod(m[2]) == doctest::Approx(0.8));
+    CHECK(deck.input.find("fix w_hopper_left all wall/gran/region granular hooke") != std::string::npos);
+    CHECK(deck.input.find("limit_damping region r_hopper_left contacts\n") != std::string::npos);
+    CHECK(countMatches(deck.input, std::regex(R"(\nregion r_\w+ plane )")) == int(w.walls().size()));
+
+    const std::filesystem::path ridge = std::filesystem::temp_directory_path() / "orehold_ridge_test.toml";
+    std::ofstream(ridge) << "[particles]\ncount = 20\nfill_top = \"150 mm\"\n[contact]\nrolling = \"none\"\n"
+                            "[container]\ntype = \"segments\"\n"
+                            "[[container.walls]]\nname = \"a\"\nfrom = [\"0 mm\", \"0 mm\"]\nto = [\"50 mm\", \"10 mm\"]\n"
+                            "[[container.walls]]\nname = \"b\"\nfrom = [\"50 mm\", \"10 mm\"]\nto = [\"100 mm\", \"0 mm\"]\n"
+                            "[[container.walls]]\nname = \"l\"\nfrom = [\"0 mm\", \"0 mm\"]\nto = [\"0 mm\", \"200 mm\"]\n"
+                            "[[container.walls]]\nname = \"r\"\nfrom = [\"100 mm\", \"0 mm\"]\nto = [\"100 mm\", \"200 mm\"]\n";
+    const ScenarioDef bad = loadScenario(ridge.string(), {});
+    const World wb(bad.world, scenarioParticles(bad), containerWalls(bad));
+    CHECK_THROWS_AS(lammpsDeck(bad, wb, opt), InputError);
+    std::filesystem::remove(ridge);
+}

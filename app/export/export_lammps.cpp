@@ -1,5 +1,6 @@
 #include "export/export_lammps.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -28,11 +29,11 @@ Particles readParticlesCsv(const std::string& path, double density_kg_m3)
         std::vector<double> v;
         std::stringstream ss(line);
         for (std::string cell; std::getline(ss, cell, ',');) {
-            try {
-                v.push_back(std::stod(cell));
-            } catch (const std::exception&) {
-                throw InputError(fmt::format("{}:{}: '{}' is not a number", path, n, cell));
-            }
+            // strtod, not stod: a settled spin of 6e-323 rad/s (subnormal) is a number, not an error.
+            char* end = nullptr;
+            const double x = std::strtod(cell.c_str(), &end);
+            if (cell.empty() || *end != '\0') throw InputError(fmt::format("{}:{}: '{}' is not a number", path, n, cell));
+            v.push_back(x);
         }
         if (v.size() < 8 || !(v[7] > 0))
             throw InputError(fmt::format("{}:{}: expected 10 columns with a radius > 0", path, n));

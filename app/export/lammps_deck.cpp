@@ -26,6 +26,20 @@ struct RollingMap {
 
 long long stepsFor(double t_s, double dt_s) { return std::llround(t_s / dt_s); }
 
+Vec2 particleCentroid(const Particles& p)
+{
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& x : p.pos) c += x;
+    return c / double(p.size());
+}
+
+/// The unit normal of a wall's line on the side where the point `inside` lies.
+Vec2 innerNormal(const WallDef& w, const Vec2& inside)
+{
+    const Vec2 n = perp((w.p1 - w.p0).normalized());
+    return n.dot(inside - w.p0) < 0 ? Vec2(-n) : n;
+}
+
 /// `rolling sds kR gammaR muR` for Ai et al.'s type C: torque = R_eff^2 kR theta, so
 /// kR = 2.25 K_n mu_r^2 (their eq. 21 divided by R_r^2); the dashpot C_r = 2 eta_r sqrt(I_r k_r)
 /// (I_r = I + m r^2 of the disc) depends on the pair, LAMMPS's gammaR = C_r / R_eff^2 does not:
@@ -98,10 +112,24 @@ void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::str
         if (!w.particles().isDisc(i))
             throw InputError(fmt::format("{}: particles.shape = \"polygon\": LAMMPS's atom_style sphere holds discs only; "
                                          "not exported (allowed: shape = \"disc\")", sc.file));
-    if (sc.container.type != "box")
-        throw InputError(fmt::format("{}: container.type = \"{}\": only a box exports (fix wall/gran planes); the "
-                                     "segments of a hold section are not exported (allowed: type = \"box\")",
-                                     sc.file, sc.container.type));
+    // Segments become half-planes (fix wall/gran/region): right only where every particle and every
+    // other segment lies on the inner side of each segment's line, i.e. a convex container.
+    if (sc.container.type != "box") {
+        const Vec2 c = particleCentroid(w.particles());
+        for (const WallDef& a : w.walls()) {
+            const Vec2 n = innerNormal(a, c);
+            auto behind = [&](const Vec2& q) { return n.dot(q - a.p0) < -1e-9; };
+            bool convex = true;
+            for (const WallDef& b : w.walls()) convex &= !behind(b.p0) && !behind(b.p1);
+            for (const Vec2& q : w.particles().pos) convex &= !behind(q);
+            if (!convex)
+                throw InputError(fmt::format("{}: container.walls: the container is not convex (something lies behind the "
+                                             "line of wall '{}'); LAMMPS's region planes are infinite: not exported "
+                                             "(allowed: a box, or segments of a convex container)", sc.file, a.name));
+        }
+        notes.push_back("container.walls (segments) -> approximated: each is the half-plane of its line (fix wall/gran/region, region plane); "
+                        "exact for a convex container away from its corners");
+    }
     const ContactLaw& law = w.law();
     if (law.zeta_n > 0 && std::isnan(tsujiArgumentForDampingRatio(law.zeta_n)))
         throw InputError(fmt::format("{}: contact damping ratio {}: outside what LAMMPS's tsuji damping can express "
@@ -116,7 +144,8 @@ void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::str
         notes.push_back("particles.fill = layers -> not exported: every particle of the data file is released at once");
     notes.push_back("procedure.settle_energy (settle until still) -> not exported: the first run has a fixed length (--first-run)");
     if (std::isfinite(sc.container.sink_below_m)) notes.push_back("container.sink_below -> not exported: no particle is taken out");
-    notes.push_back("walls -> approximated: fix wall/gran planes are infinite lines, orehold's box walls end at their corners");
+    if (sc.container.type == "box")
+        notes.push_back("walls -> approximated: fix wall/gran planes are infinite lines, orehold's box walls end at their corners");
     notes.push_back("sensors (bins) -> approximated: dump.walls.orehold holds the wall contacts every series_every of the window; orehold import-lammps bins them (orehold samples every step)");
     notes.push_back("time_step.max_overlap (blow-up check) -> not exported");
 }
@@ -236,17 +265,26 @@ LammpsDeck lammpsDeck(const ScenarioDef& sc, const World& w, const LammpsExportO
     if (g.norm() > 0) s += fmt::format("fix gravity all gravity {:.17g} vector {:.17g} {:.17g} 0\n", g.norm(), g.x() / g.norm(), g.y() / g.norm());
 
     std::vector<std::string> wall_ids, values;
+    const Vec2 centroid = particleCentroid(p);
     for (const WallDef& wd : w.walls()) {
         const std::string id = lammpsWallId(wd.name);
-        std::string plane;
-        const bool vertical = wd.p0.x() == wd.p1.x();
-        const double at = vertical ? wd.p0.x() : wd.p0.y();
-        // The particles lie on the box's inner side: above the bottom, below the top, right of the left wall.
-        const bool low = vertical ? at <= 0.5 * (x0 + x1) : at <= 0.5 * (y0 + y1);
-        plane = fmt::format("{} {} {}", vertical ? "xplane" : "yplane", low ? fmt::format("{:.17g}", at) : "NULL",
-                            low ? "NULL" : fmt::format("{:.17g}", at));
-        s += fmt::format("fix w_{0} all wall/gran granular {1} {2}{3} limit_damping {4} contacts\n", id, pw.normal_damping,
-                         pw.tangential, pw.rolling, plane);
+        std::string style = "wall/gran", placement;
+        if (sc.container.type == "box") {
+            const bool vertical = wd.p0.x() == wd.p1.x();
+            const double at = vertical ? wd.p0.x() : wd.p0.y();
+            // The particles lie on the box's inner side: above the bottom, below the top, right of the left wall.
+            const bool low = vertical ? at <= 0.5 * (x0 + x1) : at <= 0.5 * (y0 + y1);
+            placement = fmt::format("{} {} {}", vertical ? "xplane" : "yplane", low ? fmt::format("{:.17g}", at) : "NULL",
+                                    low ? "NULL" : fmt::format("{:.17g}", at));
+        } else {
+            // A region plane holds the half-space its normal points into: the particles' side.
+            const Vec2 n = innerNormal(wd, centroid);
+            s += fmt::format("region r_{} plane {:.17g} {:.17g} 0 {:.17g} {:.17g} 0\n", id, wd.p0.x(), wd.p0.y(), n.x(), n.y());
+            style = "wall/gran/region";
+            placement = "region r_" + id;
+        }
+        s += fmt::format("fix w_{0} all {1} granular {2} {3}{4} limit_damping {5} contacts\n", id, style, pw.normal_damping,
+                         pw.tangential, pw.rolling, placement);
         s += fmt::format("compute w_{0}_sum all reduce sum f_w_{0}[2] f_w_{0}[3]\n", id);
         // Force on the wall = minus the force on the particles, per metre of thickness (N/m).
         s += fmt::format("variable {0}_fx equal -c_w_{0}_sum[1]/v_slab_thickness\n"
