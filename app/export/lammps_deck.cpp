@@ -98,11 +98,12 @@ RollingMap rollingMap(const ScenarioDef& sc, const ContactLaw& law, const std::s
         notes.push_back(fmt::format("contact.rolling = {} -> not exported (--rolling-as none: discs rotate freely)", model));
         return {};
     }
-    const double mu_r = model == "epsd" || model == "constant_torque" ? law.mu_r : law.alpha;
+    const bool cap = isParticleCap(law.rolling);
+    const double mu_r = cap ? law.alpha : law.mu_r;
     notes.push_back(fmt::format(
-        "contact.rolling = {} -> approximated (--rolling-as sds): rolling sds with mu_R = {} (a disc resting on the "
-        "floor under its weight gets the same limit moment), kR = 2.25 K_n mu_R^2, dashpot from rolling_damping_ratio",
-        model, mu_r));
+        "contact.rolling = {} -> approximated (--rolling-as sds): rolling sds with mu_R = {}{}, kR = 2.25 K_n mu_R^2, "
+        "dashpot from rolling_damping_ratio", model, mu_r,
+        cap ? " (rolling_limit: a disc resting on the floor under its weight gets the same limit moment)" : " (rolling_friction)"));
     return {true, mu_r, law.eta_r};
 }
 
