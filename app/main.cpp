@@ -5,6 +5,8 @@
 #include "commands.h"
 #include "errors.h"
 #include "scenario/key_table.h"
+#include "export/export_lammps.h"
+#include "export/import_lammps.h"
 
 int main(int argc, char** argv)
 {
@@ -50,6 +52,23 @@ int main(int argc, char** argv)
     resume_cmd->add_flag("--quiet", resume_quiet, "no progress output");
 
     CLI::App* keys_cmd = app.add_subcommand("keys", "print the [contact] keys as a Markdown table (scenarios/README.md)");
+    oh::ExportLammpsArgs lmp;
+    CLI::App* lmp_cmd = app.add_subcommand("export-lammps", "write a LAMMPS input deck and data file for a scenario");
+    lmp_cmd->add_option("file", lmp.file, "scenario (.toml)")->required()->check(CLI::ExistingFile);
+    lmp_cmd->add_option("--out", lmp.out_dir, "folder for in.orehold and data.orehold")->required();
+    lmp_cmd->add_option("--set", lmp.sets, "override a key");
+    lmp_cmd->add_option("--particles", lmp.particles_csv, "start from a run's particles.csv instead of the fill lattice")
+        ->check(CLI::ExistingFile);
+    lmp_cmd->add_option("--rolling-as", lmp.rolling_as, "the paper's rotation cap has no LAMMPS model: none or sds");
+    lmp_cmd->add_option("--3d-slab", lmp.slab_m, "a slab of spheres this thick (m), periodic along z, instead of 2D discs")
+        ->check(CLI::PositiveNumber);
+    lmp_cmd->add_option("--first-run", lmp.first_run_s, "simulated seconds before the measuring window")
+        ->check(CLI::NonNegativeNumber);
+
+    std::string import_dir, import_out;
+    CLI::App* import_cmd = app.add_subcommand("import-lammps", "bin the wall contacts of a LAMMPS run of an exported deck into walls.csv");
+    import_cmd->add_option("dir", import_dir, "the folder export-lammps wrote and LAMMPS ran in")->required()->check(CLI::ExistingDirectory);
+    import_cmd->add_option("--out", import_out, "run folder to write walls.csv to")->required();
 
     try {
         app.parse(argc, argv);
@@ -65,6 +84,8 @@ int main(int argc, char** argv)
             return oh::exit_ok;
         }
         if (*sweep_cmd) return oh::sweepCommand(sweep);
+        if (*lmp_cmd) return oh::exportLammpsCommand(lmp);
+        if (*import_cmd) return oh::importLammpsCommand(import_dir, import_out);
         return oh::resumeCommand(resume_dir, resume_quiet);
     } catch (const oh::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
