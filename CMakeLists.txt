@@ -10,6 +10,7 @@ endif()
 
 option(OREHOLD_BUILD_TESTS "Build the doctest suite" ${PROJECT_IS_TOP_LEVEL})
 option(OREHOLD_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(OREHOLD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz)" OFF)
 
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -18,7 +19,16 @@ find_package(fmt REQUIRED)
 # Same scenario + same seed -> same numbers: no fused multiply-add reordering between builds.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(OREHOLD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any report ends the process, so that the test that triggered it fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OREHOLD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OREHOLD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Coverage for libFuzzer in every library; only the fuzz targets link its main().
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -51,6 +61,7 @@ find_package(CLI11 REQUIRED)
 # The application layer: scenario files, the procedure runner, the subcommands. No physics.
 add_library(orehold_app STATIC
   app/commands.cpp
+  app/run/checkpoint_file.cpp
   app/run/derived.cpp
   app/run/progress.cpp
   app/run/run_checkpoint.cpp
@@ -73,12 +84,22 @@ target_link_libraries(orehold PRIVATE orehold_app)
 add_executable(orehold_bench tools/bench_settled_box.cpp)
 target_link_libraries(orehold_bench PRIVATE orehold_core)
 
+if(OREHOLD_FUZZ)
+  foreach(target scenario checkpoint)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE orehold_app)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(fuzz_${target} PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
 if(OREHOLD_BUILD_TESTS)
   enable_testing()
   find_package(doctest REQUIRED)
   add_executable(orehold_tests
     tests/main.cpp
     tests/test_box.cpp
+    tests/test_checkpoint.cpp
     tests/test_contact_law.cpp
     tests/test_disc_on_wall.cpp
     tests/test_outputs.cpp
@@ -107,6 +128,10 @@ if(OREHOLD_BUILD_TESTS)
   endforeach()
   add_test(NAME cli COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_test.sh $<TARGET_FILE:orehold>
            ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cli_test)
+  add_test(NAME kill_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/kill_test.sh $<TARGET_FILE:orehold>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/kill_test 3)
+  # Command-line runs of real scenarios: run in the Release build, left out of the sanitizer build.
+  set_tests_properties(cli kill_resume PROPERTIES LABELS slow)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
   target_link_libraries(write_sample_outputs PRIVATE orehold_output)
   add_test(NAME vtk_readback

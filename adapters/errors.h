@@ -1,6 +1,7 @@
 #pragma once
-// Two kinds of failure: bad input (the user's to fix; exit code 2) and a run that went wrong
-// (blow-up, NaN; exit code 3). Both carry a message meant to be printed as is.
+// Three kinds of failure: bad input (the user's to fix; exit code 2), a run that went wrong
+// (blow-up, NaN; exit code 3) and an output file that could not be written (full disk, no
+// permission; exit code 4). Each carries a message meant to be printed as is.
 #include <stdexcept>
 #include <string>
 
@@ -13,5 +14,7 @@ struct InputError : std::runtime_error {
 struct SimulationError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+struct OutputError : std::runtime_error { using std::runtime_error::runtime_error; };
 
 } // namespace oh

@@ -105,15 +105,15 @@ void WallSensors::load(std::istream& in, const std::string& source)
 {
     auto get = [&](auto& v) {
         if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
-            throw SimulationError(fmt::format("{}: truncated sensor state", source));
+            throw InputError(fmt::format("{}: truncated sensor state", source));
     };
     uint64_t walls = 0;
     get(t0_), get(steps_), get(walls);
-    if (walls != bins_.size()) throw SimulationError(fmt::format("{}: sensor state for {} walls, scenario has {}", source, walls, bins_.size()));
+    if (walls != bins_.size()) throw InputError(fmt::format("{}: sensor state for {} walls, scenario has {}", source, walls, bins_.size()));
     for (Bins& b : bins_) {
         uint64_t n = 0;
         get(n);
-        if (n != b.fn.size()) throw SimulationError(fmt::format("{}: sensor bins do not match the scenario", source));
+        if (n != b.fn.size()) throw InputError(fmt::format("{}: sensor bins do not match the scenario", source));
         for (size_t k = 0; k < n; ++k) get(b.fn[k]), get(b.ft[k]), get(b.count[k]);
         get(b.force), get(b.fn_total), get(b.ft_total);
     }

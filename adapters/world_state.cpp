@@ -1,5 +1,6 @@
 #include "world_state.h"
 
+#include <cmath>
 #include <cstring>
 #include <fmt/format.h>
 #include <istream>
@@ -25,12 +26,14 @@ void putArray(std::ostream& out, const std::vector<T>& v)
 struct Reader {
     std::istream& in;
     const std::string& source;
+    uint64_t end; ///< stream position of the last byte + 1: no count may promise more than is there
+    uint64_t left() { return end - uint64_t(in.tellg()); }
     template <class T>
     T get()
     {
         T v;
         if (!in.read(reinterpret_cast<char*>(&v), sizeof v))
-            throw SimulationError(fmt::format("{}: truncated state file", source));
+            throw InputError(fmt::format("{}: truncated state file", source));
         return v;
     }
     template <class T>
@@ -38,13 +41,35 @@ struct Reader {
     {
         const uint64_t n = get<uint64_t>();
         if (expect_size != UINT64_MAX && n != expect_size)
-            throw SimulationError(fmt::format("{}: {} has {} entries, expected {}", source, what, n, expect_size));
-        if (n > (uint64_t(1) << 32)) throw SimulationError(fmt::format("{}: corrupt {} count", source, what));
+            throw InputError(fmt::format("{}: {} has {} entries, expected {}", source, what, n, expect_size));
+        if (n > left() / sizeof(T)) throw InputError(fmt::format("{}: truncated in {} ({} entries)", source, what, n));
         v.resize(n);
         if (!in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))))
-            throw SimulationError(fmt::format("{}: truncated in {}", source, what));
+            throw InputError(fmt::format("{}: truncated in {}", source, what));
     }
 };
+
+/// What the World assumes of its particles; a state breaking it is refused, not loaded.
+void checkParticles(const Particles& p, const std::string& source)
+{
+    const auto bad = [&](size_t i, const char* what) {
+        return InputError(fmt::format("{}: particle {}: {} out of range", source, i, what));
+    };
+    for (size_t i = 0; i < p.size(); ++i) {
+        if (!(p.pos[i].allFinite() && p.vel[i].allFinite() && p.force[i].allFinite())) throw bad(i, "position, velocity or force");
+        if (!(std::isfinite(p.angle[i]) && std::isfinite(p.omega[i]) && std::isfinite(p.torque[i]) && p.m_lim[i] >= 0))
+            throw bad(i, "angle, spin, torque or rotation cap");
+        if (!(p.radius[i] > 0 && p.mass[i] > 0 && p.inertia[i] > 0) || !std::isfinite(p.radius[i] + p.mass[i] + p.inertia[i]))
+            throw bad(i, "radius, mass or inertia");
+        if (p.shape[i] < -1 || p.shape[i] >= int32_t(p.shapes.size())) throw bad(i, "shape index");
+    }
+    for (const PolygonShape& s : p.shapes) {
+        bool finite = std::isfinite(s.bounding_radius);
+        for (const Vec2& v : s.v) finite = finite && v.allFinite();
+        if (s.count < 3 || s.count > kMaxPolygonVertices || !finite)
+            throw InputError(fmt::format("{}: polygon with {} vertices or a non-finite one", source, s.count));
+    }
+}
 
 } // namespace
 
@@ -65,10 +90,13 @@ void writeWorldState(std::ostream& out, const World& w)
 
 void readWorldState(std::istream& in, World& w, const std::string& source)
 {
-    Reader r{in, source};
+    const auto here = in.tellg();
+    in.seekg(0, std::ios::end);
+    Reader r{in, source, uint64_t(in.tellg())};
+    in.seekg(here);
     char magic[sizeof kMagic];
     if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
-        throw SimulationError(fmt::format("{}: not an orehold state file (or another version)", source));
+        throw InputError(fmt::format("{}: not an orehold state file (or another version)", source));
     const double t = r.get<double>();
     const int64_t step = r.get<int64_t>();
     const uint64_t n = r.get<uint64_t>();
@@ -80,17 +108,16 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.contact_count, n, "contact_count");
     r.getArray(p.shape, n, "shape");
     r.getArray(p.shapes, UINT64_MAX, "shapes");
-    for (int32_t s : p.shape)
-        if (s >= int32_t(p.shapes.size())) throw SimulationError(fmt::format("{}: shape index out of range", source));
+    checkParticles(p, source);
     std::vector<Contact> pc, wc;
     r.getArray(pc, UINT64_MAX, "particle contacts");
     r.getArray(wc, UINT64_MAX, "wall contacts");
     for (const Contact& c : pc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || uint64_t(c.j) >= n)
-            throw SimulationError(fmt::format("{}: contact with a particle out of range", source));
+            throw InputError(fmt::format("{}: contact with a particle out of range", source));
     for (const Contact& c : wc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || size_t(c.j) >= w.walls().size())
-            throw SimulationError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
+            throw InputError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
     w.restore(t, step, std::move(p), pc, wc);
 }
 

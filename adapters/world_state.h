@@ -12,7 +12,7 @@ namespace oh {
 void writeWorldState(std::ostream& out, const World& world);
 
 /// Reads a state written by writeWorldState into `world` (built from the same scenario).
-/// Throws SimulationError naming `source` when the data is truncated or does not match.
+/// Throws InputError naming `source` when the data is truncated or does not match.
 void readWorldState(std::istream& in, World& world, const std::string& source);
 
 } // namespace oh

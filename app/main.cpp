@@ -47,6 +47,9 @@ int main(int argc, char** argv)
     } catch (const oh::SimulationError& e) {
         std::fprintf(stderr, "run failed: %s\n", e.what());
         return 3;
+    } catch (const oh::OutputError& e) {
+        std::fprintf(stderr, "output failed: %s\n", e.what());
+        return 4;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 3;

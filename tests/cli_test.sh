@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The command line as a user meets it: check, a bad file (exit 2), Ctrl-C during a run (exit 130,
-# a checkpoint) and resume to completion.
+# a checkpoint), a corrupt checkpoint refused (exit 2) and resume to completion.
 set -u
 bin="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
@@ -21,6 +21,12 @@ kill -INT $pid
 wait $pid; rc=$?
 [ $rc -eq 130 ] || fail "interrupted run exited $rc, expected 130"
 [ -f "$work/run/checkpoint.bin" ] || fail "no checkpoint after SIGINT"
+cp "$work/run/checkpoint.bin" "$work/good.bin"
+printf 'X' | dd of="$work/run/checkpoint.bin" bs=1 seek=100 conv=notrunc status=none
+"$bin" resume "$work/run" --quiet 2> "$work/corrupt.txt"; rc=$?
+[ $rc -eq 2 ] || fail "corrupt checkpoint: resume exited $rc, expected 2"
+grep -q "checkpoint.bin: corrupt checkpoint (checksum mismatch); not loaded" "$work/corrupt.txt" || fail "corrupt-checkpoint message: $(cat "$work/corrupt.txt")"
+cp "$work/good.bin" "$work/run/checkpoint.bin"
 "$bin" resume "$work/run" --quiet || fail "resume exited $?"
 [ -f "$work/run/summary.json" ] || fail "no summary after resume"
 echo "cli ok"

@@ -197,6 +197,20 @@ TEST_CASE("outputs: the atomic writer leaves the whole file and no temporary")
     }
 }
 
+TEST_CASE("outputs: removeTemporaries deletes what killed writes left, nothing else")
+{
+    TempDir dir;
+    fs::create_directories(dir.path / "frames");
+    for (const char* f : {"series.csv.tmp.123", "frames/f_particles.vtp.tmp.9", "keep.tmp.txt", "keep.tmp.", "keep.tmp.12a",
+                          "series.csv"})
+        writeFileAtomically(dir / f, "x");
+    CHECK(removeTemporaries(dir.path.string()) == 2);
+    CHECK_FALSE(fs::exists(dir / "series.csv.tmp.123"));
+    CHECK_FALSE(fs::exists(dir / "frames/f_particles.vtp.tmp.9"));
+    for (const char* f : {"keep.tmp.txt", "keep.tmp.", "keep.tmp.12a", "series.csv"}) CHECK_MESSAGE(fs::exists(dir / f), f);
+    CHECK(removeTemporaries((dir.path / "absent").string()) == 0);
+}
+
 TEST_CASE("outputs: snapshot writes a PNG and an SVG for every colour field")
 {
     TempDir dir;

@@ -9,21 +9,12 @@
 
 #include "run/runner.h"
 #include "scenario/scenario.h"
+#include "small_box.h"
 
 using namespace oh;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kSmallBox = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/tutorial/small_box.toml";
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 fs::path freshDir(const char* name)
 {

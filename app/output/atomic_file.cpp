@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <unistd.h>
+#include <vector>
 
 namespace oh {
 
@@ -36,6 +38,24 @@ void syncToDisk(const std::string& tmp, const std::string& path)
 std::string temporaryPath(const std::string& path)
 {
     return fmt::format("{}.tmp.{}", path, ::getpid());
+}
+
+int removeTemporaries(const std::string& dir)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::vector<fs::path> stale;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const size_t at = name.rfind(".tmp.");
+        if (at == std::string::npos || at + 5 == name.size() || !it->is_regular_file()) continue;
+        if (name.find_first_not_of("0123456789", at + 5) == std::string::npos) stale.push_back(it->path());
+    }
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        throw OutputError(fmt::format("run folder '{}': cannot list it: {}", dir, ec.message()));
+    for (const fs::path& p : stale)
+        if (!fs::remove(p, ec) && ec) throw OutputError(fmt::format("output file '{}': remove failed: {}", p.string(), ec.message()));
+    return int(stale.size());
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content)

@@ -4,18 +4,18 @@
 // a reader or a crash never sees half a file.
 #include <functional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
+
+#include "errors.h" // OutputError: the message names the path and the system's reason
 
 namespace oh {
 
-/// A file could not be written; the message names the path and the system's reason.
-struct OutputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
 /// The name written to before the rename: path + ".tmp.<pid>".
 std::string temporaryPath(const std::string& path);
+
+/// Deletes what writes killed before their rename left in `dir` and its subfolders: files named
+/// like temporaryPath()'s (NAME.tmp.DIGITS). Returns how many. Throws OutputError.
+int removeTemporaries(const std::string& dir);
 
 /// Writes content to path atomically. Throws OutputError.
 void writeFileAtomically(const std::string& path, const std::string& content);

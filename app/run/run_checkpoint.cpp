@@ -1,6 +1,6 @@
 // Checkpoints: the World's state, the runner's clock, the sensor sums and the series so far, in
-// one file written whole (temporary name, then rename).
-#include <cstring>
+// one file written whole (temporary name, then rename), sealed with a header (checkpoint_file.h)
+// that makes `resume` refuse a truncated or corrupt file, another format or another scenario.
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -8,13 +8,12 @@
 
 #include "atomic_file.h"
 #include "errors.h"
+#include "run/checkpoint_file.h"
 #include "run/runner.h"
 #include "world_state.h"
 
 namespace oh {
 namespace {
-
-constexpr char kMagic[16] = "orehold-ckpt-2";
 
 std::string checkpointPath(const std::string& dir) { return (std::filesystem::path(dir) / "checkpoint.bin").string(); }
 
@@ -25,62 +24,81 @@ void putString(std::ostream& out, const std::string& s)
     out.write(s.data(), std::streamsize(n));
 }
 
-std::string getString(std::istream& in, const std::string& source)
-{
-    uint64_t n = 0;
-    if (!in.read(reinterpret_cast<char*>(&n), sizeof n) || n > (uint64_t(1) << 34))
-        throw SimulationError(fmt::format("{}: truncated checkpoint", source));
-    std::string s(n, '\0');
-    if (!in.read(s.data(), std::streamsize(n))) throw SimulationError(fmt::format("{}: truncated checkpoint", source));
-    return s;
-}
+/// Reads the payload's fields; every count is checked against the bytes left.
+struct PayloadReader {
+    std::istringstream in;
+    const std::string& source;
+    size_t size;
+
+    template <class T>
+    T get()
+    {
+        T v{};
+        if (!in.read(reinterpret_cast<char*>(&v), sizeof v)) throw truncated();
+        return v;
+    }
+    std::string getString()
+    {
+        const uint64_t n = get<uint64_t>();
+        if (n > size - uint64_t(in.tellg())) throw truncated();
+        std::string s(n, '\0');
+        in.read(s.data(), std::streamsize(n));
+        return s;
+    }
+    InputError truncated() const { return InputError(fmt::format("{}: checkpoint data ends early", source)); }
+};
 
 } // namespace
 
+CheckpointStamp checkpointStamp(const ScenarioDef& sc)
+{
+    const std::string layout = fmt::format("RunClock {} Contact {} PolygonShape {} Vec2 {}", sizeof(RunClock),
+                                           sizeof(Contact), sizeof(PolygonShape), sizeof(Vec2));
+    return {fnv1a64(layout), fnv1a64(scenarioJson(sc).dump())};
+}
+
 void Runner::writeCheckpoint() const
 {
-    writeFileAtomically(checkpointPath(opt_.out_dir), [&](std::ostream& out) {
-        out.write(kMagic, sizeof kMagic);
-        out.write(reinterpret_cast<const char*>(&clock_), sizeof clock_);
-        writeWorldState(out, *world_);
-        sensors_->save(out);
-        putString(out, series_.rows());
-        const uint64_t rows = series_.rowCount();
-        out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
-        const uint64_t frames = frame_files_.size();
-        out.write(reinterpret_cast<const char*>(&frames), sizeof frames);
-        for (const auto& [t, name] : frame_files_) {
-            out.write(reinterpret_cast<const char*>(&t), sizeof t);
-            putString(out, name);
-        }
-    });
+    std::ostringstream out;
+    out.write(reinterpret_cast<const char*>(&clock_), sizeof clock_);
+    writeWorldState(out, *world_);
+    sensors_->save(out);
+    putString(out, series_.rows());
+    const uint64_t rows = series_.rowCount();
+    out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
+    const uint64_t frames = frame_files_.size();
+    out.write(reinterpret_cast<const char*>(&frames), sizeof frames);
+    for (const auto& [t, name] : frame_files_) {
+        out.write(reinterpret_cast<const char*>(&t), sizeof t);
+        putString(out, name);
+    }
+    writeFileAtomically(checkpointPath(opt_.out_dir), sealCheckpoint(out.str(), checkpointStamp(sc_)));
 }
 
 void Runner::readCheckpoint()
 {
     const std::string path = checkpointPath(opt_.out_dir);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: no checkpoint to resume from", path));
-    char magic[sizeof kMagic];
-    if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
-        throw SimulationError(fmt::format("{}: not an orehold checkpoint (or another version)", path));
-    if (!in.read(reinterpret_cast<char*>(&clock_), sizeof clock_)) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(fmt::format("{}: no checkpoint to resume from", path));
+    std::ostringstream bytes;
+    bytes << file.rdbuf();
+    const std::string payload = openCheckpoint(bytes.str(), checkpointStamp(sc_), path);
+    PayloadReader r{std::istringstream(payload), path, payload.size()};
+    clock_ = r.get<RunClock>();
+    if (int32_t(clock_.phase) < 0 || clock_.phase > Phase::done) throw InputError(fmt::format("{}: bad run phase", path));
     // Events first: walls removed or tilted by then must be so before the contacts are restored.
     if (!std::isnan(clock_.t0_s)) applyEvents(clock_.t0_s);
-    readWorldState(in, *world_, path);
-    sensors_->load(in, path);
-    std::string rows = getString(in, path);
-    uint64_t count = 0, frames = 0;
-    in.read(reinterpret_cast<char*>(&count), sizeof count);
-    series_.restoreRows(std::move(rows), count);
-    in.read(reinterpret_cast<char*>(&frames), sizeof frames);
-    if (!in || frames > 10'000'000) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+    readWorldState(r.in, *world_, path);
+    sensors_->load(r.in, path);
+    std::string rows = r.getString();
+    series_.restoreRows(std::move(rows), r.get<uint64_t>());
+    const uint64_t frames = r.get<uint64_t>();
+    if (frames > payload.size()) throw r.truncated();
     for (uint64_t k = 0; k < frames; ++k) {
-        double t = 0;
-        in.read(reinterpret_cast<char*>(&t), sizeof t);
-        frame_files_.emplace_back(t, getString(in, path));
+        const double t = r.get<double>();
+        frame_files_.emplace_back(t, r.getString());
     }
-    if (!in) throw SimulationError(fmt::format("{}: truncated checkpoint", path));
+    if (uint64_t(r.in.tellg()) != payload.size()) throw InputError(fmt::format("{}: checkpoint has bytes left over", path));
 }
 
 } // namespace oh

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "atomic_file.h"
 #include "errors.h"
 #include "run/progress.h"
 #include "run/tilt_schedule.h"
@@ -51,6 +52,8 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
                                      containerWalls(sc_));
     sensors_ = std::make_unique<WallSensors>(*world_, sc_.sensors.walls);
     series_ = CsvTable(seriesColumns(*world_));
+    // A run killed while writing leaves NAME.tmp.PID beside its files: never results, so gone.
+    removeTemporaries(opt_.out_dir);
     if (fresh) {
         std::error_code ec;
         std::filesystem::create_directories(opt_.out_dir, ec);

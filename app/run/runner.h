@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "csv_writer.h"
+#include "run/checkpoint_file.h"
 #include "run/tilt_schedule.h"
 #include "scenario/scenario.h"
 #include "wall_sensors.h"
@@ -87,6 +88,10 @@ private:
 };
 
 const char* phaseName(Phase p);
+
+/// What checkpoints of `sc` are sealed with: the layout of the structs saved as raw bytes, and
+/// the hash of the scenario as run (every default filled in).
+CheckpointStamp checkpointStamp(const ScenarioDef& sc);
 
 /// The layer of all_sites that comes in as number k of n (k = 0 first).
 Particles layerOf(const Particles& all_sites, int k, int n);

@@ -1,0 +1,29 @@
+#pragma once
+// The envelope of checkpoint.bin, so that `resume` never loads a file it must not: a header with
+// the format version, a fingerprint of the saved structs' layout (another build's format), the
+// hash of the scenario it belongs to, the payload's length and its FNV-1a checksum (truncation,
+// corruption). Anything that does not match is refused with an InputError (exit code 2).
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace oh {
+
+constexpr uint32_t kCheckpointFormat = 3;
+
+/// 64-bit FNV-1a: detects any change of a byte (not meant against tampering).
+uint64_t fnv1a64(std::string_view bytes);
+
+struct CheckpointStamp {
+    uint64_t layout = 0;        ///< fingerprint of the structs saved as raw bytes
+    uint64_t scenario_hash = 0; ///< fnv1a64 of the scenario as run, every default filled in
+};
+
+/// Header + payload, as written to checkpoint.bin.
+std::string sealCheckpoint(const std::string& payload, const CheckpointStamp& stamp);
+
+/// The payload of `file` (the bytes of a checkpoint.bin) after checking its header against `expect`.
+/// Throws InputError naming `source` and what is wrong.
+std::string openCheckpoint(const std::string& file, const CheckpointStamp& expect, const std::string& source);
+
+} // namespace oh

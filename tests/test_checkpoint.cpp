@@ -1,0 +1,110 @@
+// A checkpoint that is missing, truncated, corrupt, of another format or of another scenario is
+// refused with an InputError saying which, and the file is left as it was.
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+#include "errors.h"
+#include "run/checkpoint_file.h"
+#include "run/runner.h"
+#include "scenario/scenario.h"
+#include "small_box.h"
+
+using namespace oh;
+namespace fs = std::filesystem;
+
+namespace {
+
+void spit(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+RunOptions optionsFor(const fs::path& dir)
+{
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    opt.quiet = true;
+    return opt;
+}
+
+/// A run of the small box stopped at 0.02 s: its folder holds a good checkpoint.
+const std::string& goodCheckpoint()
+{
+    static const std::string bytes = [] {
+        const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_good";
+        fs::remove_all(dir);
+        RunOptions opt = optionsFor(dir);
+        opt.stop_at_s = 0.02;
+        REQUIRE(Runner(loadScenario(kSmallBox, {}), opt).run() == 130);
+        return slurp(dir / "checkpoint.bin");
+    }();
+    return bytes;
+}
+
+/// Resumes the small box (with `sets`) from `bytes`; returns the InputError's message, or "loaded".
+std::string resumeFrom(const std::string& bytes, const std::vector<std::string>& sets = {})
+{
+    const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_bad";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    spit(dir / "checkpoint.bin", bytes);
+    std::string msg = "loaded";
+    try {
+        Runner::resume(loadScenario(kSmallBox, sets), optionsFor(dir));
+    } catch (const InputError& e) {
+        msg = e.what();
+    }
+    CHECK_MESSAGE(slurp(dir / "checkpoint.bin") == bytes, "a refused checkpoint was changed");
+    return msg;
+}
+
+constexpr size_t kHeader = 64; // magic 16, format 4, reserved 4, layout, scenario, length, checksum 8 each
+
+} // namespace
+
+TEST_CASE("checkpoint: the good one loads, and FNV-1a is the published function")
+{
+    CHECK(fnv1a64("") == 14695981039346656037ull);
+    CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cull); // FNV-1a 64 test vector
+    REQUIRE(goodCheckpoint().size() > kHeader);
+    CHECK(resumeFrom(goodCheckpoint()) == "loaded");
+}
+
+TEST_CASE("checkpoint: missing, truncated or corrupt is refused")
+{
+    const std::string& good = goodCheckpoint();
+    const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_missing";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    CHECK_THROWS_WITH_AS(Runner::resume(loadScenario(kSmallBox, {}), optionsFor(dir)),
+                         doctest::Contains("no checkpoint to resume from"), InputError);
+
+    CHECK(resumeFrom("").find("truncated checkpoint (0 bytes") != std::string::npos);
+    CHECK(resumeFrom(std::string(100, 'x')).find("not an orehold checkpoint") != std::string::npos);
+    CHECK(resumeFrom(good.substr(0, 20)).find("truncated checkpoint (20 bytes") != std::string::npos);
+    for (size_t keep : {kHeader, kHeader + 100, good.size() / 2, good.size() - 1})
+        CHECK_MESSAGE(resumeFrom(good.substr(0, keep)).find("truncated checkpoint") != std::string::npos, keep);
+    CHECK(resumeFrom(good + "x").find("overlong checkpoint") != std::string::npos);
+    for (size_t at : {kHeader, kHeader + 200, good.size() / 2, good.size() - 1}) {
+        std::string bad = good;
+        bad[at] ^= 0x10;
+        CHECK_MESSAGE(resumeFrom(bad).find("corrupt checkpoint (checksum mismatch)") != std::string::npos, at);
+    }
+}
+
+TEST_CASE("checkpoint: another format, another build's layout or another scenario is refused")
+{
+    const std::string& good = goodCheckpoint();
+    std::string other_format = good;
+    other_format[16] = char(kCheckpointFormat + 1);
+    CHECK(resumeFrom(other_format).find(fmt::format("checkpoint format {}, this build reads format {}", kCheckpointFormat + 1,
+                                                    kCheckpointFormat)) != std::string::npos);
+    CHECK(resumeFrom(std::string("orehold-ckpt-2\0\0", 16) + good.substr(16)).find("older format") != std::string::npos);
+    std::string other_layout = good;
+    other_layout[24] ^= 1;
+    CHECK(resumeFrom(other_layout).find("another data layout") != std::string::npos);
+    CHECK(resumeFrom(good, {"seed=8"}).find("checkpoint of another scenario") != std::string::npos);
+    CHECK(resumeFrom(good, {"contact.friction_wall=\"29 deg\""}).find("checkpoint of another scenario") != std::string::npos);
+}
