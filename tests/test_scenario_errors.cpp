@@ -52,6 +52,22 @@ const BadCase kBad[] = {
     {"[output]\ncolor_by = \"temperature\"\n", "output.color_by: unknown value \"temperature\""},
     {"title = \"x\"\n[contact\n", ":2: TOML syntax error"},
     {"gravity = \"9.81 m/s\"\n", "gravity: unknown unit 'm/s' (allowed: m/s2, g (9.80665 m/s2))"},
+    // The first real problem: a typo is named even when a key it left at its default then fails.
+    {"[particles]\nradius_min = \"6 mm\"\nradius_mx = \"8 mm\"\n",
+     ":3: particles.radius_mx: unknown key (did you mean radius_max?); because of it particles.radius_max kept its default, "
+     "and then: "},
+    {"bsae = \"static_box.toml\"\n[[procedure.events]]\ntype = \"remove_wall\"\nwall = \"gate\"\n",
+     ":1: bsae: unknown key (did you mean base?)"},
+    {"[particle]\ncount = 10\n[particles]\nradius_min = \"6 mm\"\n", ":1: particle: unknown key (did you mean particles?)"},
+    {"[contact]\nfrction_particle = \"34 deg\"\n", "contact.frction_particle: unknown key (did you mean friction_particle?)"},
+    // A key valid in another context says which.
+    {"[particles]\nsides = 5\n", ":2: particles.sides: valid only with shape = \"polygon\""},
+    {"[contact]\nnormal_stiffness = \"1e6 Pa\"\n", ":2: contact.normal_stiffness: valid only with normal = \"hooke\""},
+    {"[particles]\nradii = [\"3 mm\"]\nfractions = [1.0]\nclasses = 3\n", "particles.classes: valid only with no radii list"},
+    {"[[container.walls]]\nfrom = [\"0 mm\", \"0 mm\"]\nto = [\"1 mm\", \"0 mm\"]\n",
+     "container.walls: valid only with type = \"segments\""},
+    {"[[procedure.events]]\ntype = \"remove_wall\"\nwall = \"right\"\nangle = \"5 deg\"\n",
+     "procedure.events[0].angle: valid only with type = \"tilt\""},
 };
 
 std::string writeTemp(const std::string& text)

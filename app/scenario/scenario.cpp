@@ -104,6 +104,8 @@ void readContact(Section s, ContactLawDef& c)
     if (c.normal == "hooke")
         c.normal_stiffness_n_m = s.quantity("normal_stiffness", Dim::pressure, 0, 1e-6, 1e15,
                                             "> 0 (N/m per metre of thickness, i.e. Pa)");
+    else
+        s.onlyWhen("normal_stiffness", "normal = \"hooke\"");
     c.damping = s.choice("damping", c.damping, dampingModelNames());
     c.damping_ratio = s.number("damping_ratio", c.damping_ratio, 0, 1e3, "[0, 1000]");
     c.restitution = s.number("restitution", c.restitution, 1e-6, 1, "[1e-6, 1]");
@@ -132,6 +134,8 @@ void readParticles(Section s, ScenarioDef& sc)
         sh.elongation = s.number("elongation", sh.elongation, 1.0, 4.0, "[1, 4]");
         sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
         sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
+    } else {
+        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
     }
     SizeDistributionDef& d = sc.sizes;
     if (s.has("radii")) {
@@ -143,6 +147,7 @@ void readParticles(Section s, ScenarioDef& sc)
         double sum = 0;
         for (double f : d.fractions) sum += f;
         if (std::abs(sum - 1) > 1e-6) s.fail("fractions", fmt::format("sum to {} (allowed: 1)", sum));
+        for (const char* k : {"radius_min", "radius_max", "classes"}) s.onlyWhen(k, "no radii list (radii and fractions replace it)");
     } else {
         d.r_min_m = s.quantity("radius_min", Dim::length, d.r_min_m, 1e-9, 10, "> 0 mm");
         d.r_max_m = s.quantity("radius_max", Dim::length, d.r_max_m, 1e-9, 10, "> 0 mm");
@@ -168,7 +173,9 @@ void readContainer(Section s, ContainerDef& c)
         c.width_m = s.quantity("width", Dim::length, c.width_m, 1e-6, 1e3, "> 0 mm");
         c.height_m = s.quantity("height", Dim::length, c.height_m, 1e-6, 1e3, "> 0 mm");
         c.top = s.flag("top", c.top);
+        s.onlyWhen("walls", "type = \"segments\"");
     } else {
+        for (const char* k : {"width", "height", "top"}) s.onlyWhen(k, "type = \"box\"");
         for (Section w : s.sections("walls")) {
             WallDef wd;
             wd.name = w.text("name", fmt::format("wall{}", c.segments.size()));
@@ -201,7 +208,9 @@ void readProcedure(Section s, ProcedureDef& p, const ScenarioDef& sc)
             bool known = false;
             for (const WallDef& w : containerWalls(sc)) known |= w.name == ev.wall;
             if (!known) e.fail("wall", fmt::format("no wall named \"{}\" in the container", ev.wall));
+            for (const char* k : {"angle", "duration", "method", "pivot"}) e.onlyWhen(k, "type = \"tilt\"");
         } else {
+            e.onlyWhen("wall", "type = \"remove_wall\"");
             ev.angle_rad = e.quantity("angle", Dim::angle, 0, -M_PI / 2, M_PI / 2, "-90 to 90 deg");
             ev.duration_s = e.quantity("duration", Dim::time, ev.duration_s, 1e-6, 1e6, "> 0 s");
             ev.method = e.choice("method", ev.method, {"walls", "gravity"});
@@ -261,18 +270,24 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     ScenarioDef sc;
     sc.file = path;
     Section top(&root, "", origins);
+    top.text("base", ""); // taken out by parseWithBase; known, so that a misspelling is named as such
     sc.title = top.text("title", path);
     sc.seed = uint64_t(top.integer("seed", 1, 0, INT64_MAX));
     sc.world.gravity_m_s2 = Vec2(0, -top.quantity("gravity", Dim::acceleration, 9.81, 0, 1e4, "0 to 10000 m/s2"));
-    readMaterial(top.section("material"), sc.world.material, sc.world.wall_material);
-    readContact(top.section("contact"), sc.world.contact);
-    readParticles(top.section("particles"), sc);
-    readContainer(top.section("container"), sc.container);
-    readProcedure(top.section("procedure"), sc.procedure, sc);
-    readSensors(top.section("sensors"), sc.sensors);
-    readOutput(top.section("output"), sc.output);
-    readTimeStep(top.section("time_step"), sc.world);
+    Section material = top.section("material"), contact = top.section("contact"), particles = top.section("particles"),
+            container = top.section("container"), procedure = top.section("procedure"), sensors = top.section("sensors"),
+            output = top.section("output"), time_step = top.section("time_step");
+    // Unknown top-level keys first: a misspelt base or section makes the keys it should have
+    // brought look wrong, and the misspelling is the problem to report.
     top.finish();
+    readMaterial(material, sc.world.material, sc.world.wall_material);
+    readContact(contact, sc.world.contact);
+    readParticles(particles, sc);
+    readContainer(container, sc.container);
+    readProcedure(procedure, sc.procedure, sc);
+    readSensors(sensors, sc.sensors);
+    readOutput(output, sc.output);
+    readTimeStep(time_step, sc.world);
     // Cross-checks that need several sections: the law (its own messages) and the fill.
     try {
         const ContactLaw law = resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);

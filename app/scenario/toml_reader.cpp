@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <algorithm>
+#include <vector>
 
 #include "errors.h"
 
@@ -13,6 +15,23 @@ std::string unitsFirst(Dim d)
 {
     const std::string list = unitList(d);
     return list.substr(0, list.find(','));
+}
+
+/// Edits (insert, delete, replace, swap two neighbours) from a to b, capped at 3: enough to tell a
+/// typo from another word.
+int editDistance(const std::string& a, const std::string& b)
+{
+    const size_t n = a.size(), m = b.size();
+    if (n > m + 3 || m > n + 3) return 3;
+    std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
+    for (size_t i = 0; i <= n; ++i) d[i][0] = int(i);
+    for (size_t j = 0; j <= m; ++j) d[0][j] = int(j);
+    for (size_t i = 1; i <= n; ++i)
+        for (size_t j = 1; j <= m; ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return std::min(d[n][m], 3);
 }
 
 } // namespace
@@ -65,7 +84,12 @@ std::string Section::where(const std::string& full_key) const
 
 void Section::fail(const char* key, const std::string& message) const
 {
-    throw InputError(fmt::format("{}: {}: {}", where(fullKey(key)), fullKey(key), message));
+    const std::string error = fmt::format("{}: {}: {}", where(fullKey(key)), fullKey(key), message);
+    const auto [typo, near] = firstUnknown(true);
+    if (!typo.empty())
+        throw InputError(fmt::format("{}; because of it {} kept its default, and then: {}", unknownKeyMessage(typo, near),
+                                     fullKey(near.c_str()), error));
+    throw InputError(error);
 }
 
 const toml::node* Section::node(const char* key)
@@ -211,15 +235,38 @@ std::vector<Section> Section::sections(const char* key)
     return out;
 }
 
-void Section::finish() const
+void Section::onlyWhen(const char* key, const std::string& when) { only_when_[key] = when; }
+
+std::pair<std::string, std::string> Section::firstUnknown(bool near_absent_only) const
 {
-    if (!table_) return;
+    if (!table_) return {};
     for (const auto& [k, v] : *table_) {
         const std::string name(k.str());
         if (asked_.count(name)) continue;
-        throw InputError(fmt::format("{}: {}: unknown key (known keys here: {})", where(fullKey(name.c_str())), fullKey(name.c_str()),
-                                     fmt::join(asked_, ", ")));
+        std::string near;
+        for (const std::string& a : asked_) {
+            const int d = editDistance(name, a);
+            if ((!near_absent_only || !table_->get(a)) && d <= (a.size() > 4 ? 2 : 1) && (near.empty() || d < editDistance(name, near)))
+                near = a;
+        }
+        if (!near_absent_only || (!near.empty() && !only_when_.count(name))) return {name, near};
     }
+    return {};
+}
+
+std::string Section::unknownKeyMessage(const std::string& name, const std::string& near) const
+{
+    const std::string head = fmt::format("{}: {}", where(fullKey(name.c_str())), fullKey(name.c_str()));
+    const auto when = only_when_.find(name);
+    if (when != only_when_.end()) return fmt::format("{}: valid only with {}", head, when->second);
+    if (!near.empty()) return fmt::format("{}: unknown key (did you mean {}?)", head, near);
+    return fmt::format("{}: unknown key (known keys here: {})", head, fmt::join(asked_, ", "));
+}
+
+void Section::finish() const
+{
+    const auto [name, near] = firstUnknown(false);
+    if (!name.empty()) throw InputError(unknownKeyMessage(name, near));
 }
 
 } // namespace oh

@@ -49,9 +49,16 @@ public:
     /// An array of tables ([[procedure.events]]).
     std::vector<Section> sections(const char* key);
 
-    /// Fails on any key that nobody asked for, listing the known ones.
+    /// `key` is valid in this table, but only `when` (e.g. "shape = \"polygon\""), which does not
+    /// hold here: finish() says so, rather than "unknown key".
+    void onlyWhen(const char* key, const std::string& when);
+
+    /// Fails on any key that nobody asked for, listing the known ones (and the nearest, as
+    /// "did you mean"), or saying in which context it would be valid.
     void finish() const;
 
+    /// Throws the InputError for `key`. When a key not asked for is a near miss of an absent one
+    /// that was (`radius_mn` for `radius_min`), the typo is named first: it is the likely cause.
     [[noreturn]] void fail(const char* key, const std::string& message) const;
     const std::string& path() const { return path_; }
 
@@ -63,7 +70,13 @@ private:
     const toml::table* table_;
     std::string path_;
     std::shared_ptr<const Origins> origins_;
+    /// The first key not asked for, and the asked key it nearly spells ("" when none is near);
+    /// with near_absent_only, the first that nearly spells an asked key absent from the table.
+    std::pair<std::string, std::string> firstUnknown(bool near_absent_only) const;
+    std::string unknownKeyMessage(const std::string& name, const std::string& near) const;
+
     std::set<std::string> asked_;
+    std::map<std::string, std::string> only_when_; ///< key -> the context in which it is valid
 };
 
 } // namespace oh
