@@ -113,7 +113,9 @@ if(OREHOLD_BUILD_TESTS)
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
   target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(${doctest_DIR}/doctest.cmake)
-  doctest_discover_tests(orehold_tests)
+  # Test cases in the doctest suite "slow" (settled packings of hundreds of particles) get the
+  # ctest label `slow`, as the command-line runs below: tools/sanitize leaves them out.
+  doctest_discover_tests(orehold_tests ADD_LABELS 1)
 
   # Read-back with VTK's own reader. The python3 first on PATH (e.g. pyenv) may lack VTK while
   # Debian's has python3-vtk9: take the first that imports it; without one the test fails.

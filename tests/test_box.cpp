@@ -24,7 +24,7 @@ World settledColumn(uint64_t seed, double settle_s)
 
 } // namespace
 
-TEST_CASE("settled column: bottom normal + side shear = weight within 0.1 %")
+TEST_CASE("settled column: bottom normal + side shear = weight within 0.1 %" * doctest::test_suite("slow"))
 {
     World w = settledColumn(7, 1.5);
     const double weight = w.totalMass() * 9.81;

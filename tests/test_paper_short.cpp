@@ -43,7 +43,7 @@ double wallForce(const nlohmann::json& r, const char* wall, const char* what)
 
 } // namespace
 
-TEST_CASE("narrow box: bottom pressure below hydrostatic and saturating with depth (Janssen)")
+TEST_CASE("narrow box: bottom pressure below hydrostatic and saturating with depth (Janssen)" * doctest::test_suite("slow"))
 {
     // 60 mm wide, poured in layers. Hydrostatic would double the bottom pressure from 200 to 400
     // discs and equal the weight; Janssen's walls carry a growing share.
@@ -62,7 +62,7 @@ TEST_CASE("narrow box: bottom pressure below hydrostatic and saturating with dep
     CHECK(r400["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
 }
 
-TEST_CASE("repose angle of a small heap rises with the rotation cap M_lim")
+TEST_CASE("repose angle of a small heap rises with the rotation cap M_lim" * doctest::test_suite("slow"))
 {
     auto angle = [](double m_lim) {
         const auto r = runScenario("paper/repose.toml",
@@ -77,7 +77,7 @@ TEST_CASE("repose angle of a small heap rises with the rotation cap M_lim")
     CHECK(capped > 15.0);
 }
 
-TEST_CASE("a tilt raises the pressure on the low wall and lowers it on the high one")
+TEST_CASE("a tilt raises the pressure on the low wall and lowers it on the high one" * doctest::test_suite("slow"))
 {
     // The upright reference runs the same procedure with a 0-deg tilt, so both are measured at
     // the same time after settling.

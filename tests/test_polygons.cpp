@@ -141,7 +141,7 @@ TEST_CASE("two polygons, or a polygon and a disc, colliding conserve momentum to
     }
 }
 
-TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within 0.1 %")
+TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within 0.1 %" * doctest::test_suite("slow"))
 {
     LatticeFillDef fill;
     fill.x_max_m = 0.1;
