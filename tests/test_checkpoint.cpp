@@ -2,6 +2,7 @@
 // refused with an InputError saying which, and the file is left as it was.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -60,7 +61,7 @@ std::string resumeFrom(const std::string& bytes, const std::vector<std::string>&
     return msg;
 }
 
-constexpr size_t kHeader = 64; // magic 16, format 4, reserved 4, layout, scenario, length, checksum 8 each
+constexpr size_t kHeader = kCheckpointHeaderBytes;
 
 } // namespace
 
@@ -107,4 +108,32 @@ TEST_CASE("checkpoint: another format, another build's layout or another scenari
     CHECK(resumeFrom(other_layout).find("another data layout") != std::string::npos);
     CHECK(resumeFrom(good, {"seed=8"}).find("checkpoint of another scenario") != std::string::npos);
     CHECK(resumeFrom(good, {"contact.friction_wall=\"29 deg\""}).find("checkpoint of another scenario") != std::string::npos);
+}
+
+TEST_CASE("checkpoint: a sealed payload with impossible particles is refused (the reader behind the checksum)")
+{
+    const std::string payload = goodCheckpoint().substr(kHeader);
+    const ScenarioDef sc = loadScenario(kSmallBox, {});
+    // Payload: RunClock, then the state: magic 16, time, step, n, then each array as count + data.
+    const size_t n_at = sizeof(RunClock) + 16 + 8 + 8;
+    uint64_t n = 0;
+    std::memcpy(&n, payload.data() + n_at, sizeof n);
+    REQUIRE(n > 0);
+    const size_t pos_x = n_at + 8 + 8;                               // pos[0].x
+    const size_t radius_0 = pos_x + 3 * (16 * n + 8) + 3 * (8 * n + 8); // after pos, vel, force, angle, omega, torque
+    const auto patched = [&](size_t at, double v) {
+        std::string p = payload;
+        std::memcpy(p.data() + at, &v, sizeof v);
+        return sealCheckpoint(p, checkpointStamp(sc));
+    };
+    CHECK(resumeFrom(patched(pos_x, std::nan(""))).find("particle 0: position") != std::string::npos);
+    CHECK(resumeFrom(patched(radius_0, 0.0)).find("particle 0: radius, mass or inertia out of range") != std::string::npos);
+    double r0 = 0;
+    std::memcpy(&r0, payload.data() + radius_0, sizeof r0);
+    CHECK(r0 == doctest::Approx(4e-3).epsilon(0.26)); // the offset is right: a radius of the 3 to 5 mm discs
+    CHECK(resumeFrom(sealCheckpoint(payload.substr(0, payload.size() / 2), checkpointStamp(sc))).find("truncated in") !=
+          std::string::npos);
+    CHECK(resumeFrom(sealCheckpoint(payload.substr(0, payload.size() - 4), checkpointStamp(sc))).find("ends early") !=
+          std::string::npos);
+    CHECK(resumeFrom(sealCheckpoint(payload + "x", checkpointStamp(sc))).find("bytes left over") != std::string::npos);
 }

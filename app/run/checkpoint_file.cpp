@@ -20,6 +20,7 @@ struct Header {
     uint64_t payload_bytes;
     uint64_t checksum;
 };
+static_assert(sizeof(Header) == kCheckpointHeaderBytes);
 
 } // namespace
 

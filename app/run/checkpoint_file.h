@@ -3,6 +3,7 @@
 // the format version, a fingerprint of the saved structs' layout (another build's format), the
 // hash of the scenario it belongs to, the payload's length and its FNV-1a checksum (truncation,
 // corruption). Anything that does not match is refused with an InputError (exit code 2).
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -10,6 +11,8 @@
 namespace oh {
 
 constexpr uint32_t kCheckpointFormat = 3;
+/// Magic (16), format, reserved (4 each), layout, scenario hash, payload length, checksum (8 each).
+constexpr size_t kCheckpointHeaderBytes = 56;
 
 /// 64-bit FNV-1a: detects any change of a byte (not meant against tampering).
 uint64_t fnv1a64(std::string_view bytes);
