@@ -71,6 +71,15 @@ void checkParticles(const Particles& p, const std::string& source)
     }
 }
 
+/// A saved contact's flags and point count are raw bytes: anything but 0/1 (found by fuzzing) is
+/// refused before it is read as a bool.
+void checkContact(const Contact& c, const std::string& source)
+{
+    const auto byte = [](const bool& b) { return *reinterpret_cast<const unsigned char*>(&b); };
+    if (byte(c.touching) > 1 || byte(c.sliding) > 1 || c.points > 2 || !std::isfinite(c.xi[0] + c.xi[1] + c.theta_r))
+        throw InputError(fmt::format("{}: contact ({}, {}): corrupt flags or spring", source, c.i, c.j));
+}
+
 } // namespace
 
 void writeWorldState(std::ostream& out, const World& w)
@@ -118,7 +127,13 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     for (const Contact& c : wc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || size_t(c.j) >= w.walls().size())
             throw InputError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
-    w.restore(t, step, std::move(p), pc, wc);
+    for (const std::vector<Contact>* list : {&pc, &wc})
+        for (const Contact& c : *list) checkContact(c, source);
+    try {
+        w.restore(t, step, std::move(p), pc, wc);
+    } catch (const SimulationError& e) { // e.g. a saved contact the broadphase does not find
+        throw InputError(fmt::format("{}: {}", source, e.what()));
+    }
 }
 
 } // namespace oh

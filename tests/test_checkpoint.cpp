@@ -137,3 +137,18 @@ TEST_CASE("checkpoint: a sealed payload with impossible particles is refused (th
           std::string::npos);
     CHECK(resumeFrom(sealCheckpoint(payload + "x", checkpointStamp(sc))).find("bytes left over") != std::string::npos);
 }
+
+TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions/checkpoint, as fuzz/fuzz_checkpoint.cpp)")
+{
+    const ScenarioDef sc = loadScenario(kSmallBox, {});
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(std::string(OREHOLD_SOURCE_DIR) + "/tests/fuzz_regressions/checkpoint")) {
+        const std::string input = slurp(e.path());
+        REQUIRE(!input.empty());
+        // First byte odd: the rest is a payload, sealed as valid for the scenario (the fuzz target's rule).
+        const std::string bytes = input[0] & 1 ? sealCheckpoint(input.substr(1), checkpointStamp(sc)) : input.substr(1);
+        CHECK_MESSAGE(resumeFrom(bytes) != "loaded", e.path().string());
+        ++files;
+    }
+    CHECK(files >= 1);
+}
