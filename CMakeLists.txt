@@ -10,6 +10,7 @@ endif()
 
 option(OREHOLD_BUILD_TESTS "Build the doctest suite" ${PROJECT_IS_TOP_LEVEL})
 option(OREHOLD_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(OREHOLD_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; see tools/fuzz)" OFF)
 
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -18,7 +19,16 @@ find_package(fmt REQUIRED)
 # Same scenario + same seed -> same numbers: no fused multiply-add reordering between builds.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(OREHOLD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Any report ends the process, so that the test that triggered it fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OREHOLD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OREHOLD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Coverage for libFuzzer in every library; only the fuzz targets link its main().
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -55,6 +65,7 @@ add_library(orehold_app STATIC
   app/export/import_lammps.cpp
   app/export/lammps_deck.cpp
   app/export/lammps_mapping.cpp
+  app/run/checkpoint_file.cpp
   app/run/derived.cpp
   app/run/janssen.cpp
   app/run/progress.cpp
@@ -87,12 +98,22 @@ target_link_libraries(orehold PRIVATE orehold_app)
 add_executable(orehold_bench tools/bench_settled_box.cpp)
 target_link_libraries(orehold_bench PRIVATE orehold_core)
 
+if(OREHOLD_FUZZ)
+  foreach(target scenario checkpoint)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE orehold_app)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(fuzz_${target} PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
 if(OREHOLD_BUILD_TESTS)
   enable_testing()
   find_package(doctest REQUIRED)
   add_executable(orehold_tests
     tests/main.cpp
     tests/test_box.cpp
+    tests/test_checkpoint.cpp
     tests/test_contact_law.cpp
     tests/test_lammps_export.cpp
     tests/test_disc_on_wall.cpp
@@ -115,7 +136,9 @@ if(OREHOLD_BUILD_TESTS)
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
   target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(${doctest_DIR}/doctest.cmake)
-  doctest_discover_tests(orehold_tests)
+  # Test cases in the doctest suite "slow" (settled packings of hundreds of particles) get the
+  # ctest label `slow`, as the command-line runs below: tools/sanitize leaves them out.
+  doctest_discover_tests(orehold_tests ADD_LABELS 1)
 
   # The python3 first on PATH (e.g. pyenv) may lack the modules a test needs while Debian's has
   # them (python3-vtk9, python3-matplotlib): take the first that imports them; without one the
@@ -142,6 +165,10 @@ if(OREHOLD_BUILD_TESTS)
            COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/lammps_crosscheck.py $<TARGET_FILE:orehold>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/lammps_crosscheck)
   set_tests_properties(lammps_crosscheck PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME kill_resume COMMAND bash ${PROJECT_SOURCE_DIR}/tests/kill_test.sh $<TARGET_FILE:orehold>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/kill_test 3)
+  # Command-line runs of real scenarios: run in the Release build, left out of the sanitizer build.
+  set_tests_properties(cli kill_resume PROPERTIES LABELS slow)
   add_executable(write_sample_outputs tests/write_sample_outputs.cpp)
   target_link_libraries(write_sample_outputs PRIVATE orehold_output)
   add_test(NAME vtk_readback

@@ -51,21 +51,24 @@ grep -q "4 runs in .*, 3 finished already, 1 to run" "$work/sw2.txt" || fail "re
 [ "$(tail -n +2 "$work/summaries.txt" | xargs stat -c %i)" = "$inodes_before" ] || fail "finished runs were run again"
 
 # Interrupted (SIGINT) in the middle of a run, then continued: the run resumes from its checkpoint.
-long=(--vary 'procedure.settle_max="2.5 s"' --vary 'procedure.settle_energy="0 J/m"')
+long=(--vary 'procedure.settle_max="6 s"' --vary 'procedure.settle_energy="0 J/m"')
 "$bin" sweep "$work/tiny.toml" "${long[@]}" --jobs 1 --out "$work/int" --quiet &
 pid=$!
-sleep 1.5
+# Interrupt once the run has started (its folder has the scenario as run), whatever the load.
+for _ in $(seq 100); do ls "$work"/int/*/scenario.toml > /dev/null 2>&1 && break; sleep 0.1; done
+sleep 0.5
 kill -INT $pid
 wait $pid; rc=$?
 [ $rc -eq 130 ] || fail "interrupted sweep exited $rc, expected 130"
 grep -q ',interrupted,130,' "$work/int/sweep.csv" || fail "interrupted run not in the table: $(cat "$work/int/sweep.csv")"
 ls "$work"/int/*/checkpoint.bin > /dev/null || fail "no checkpoint in the interrupted run"
-# `orehold resume` reads the folder's scenario.toml, a fresh run would rewrite it: mark it.
-sed -i 's/^title = .*/title = "Tiny box, resumed"/' "$work"/int/*/scenario.toml
+# `orehold resume` reads the folder's scenario.toml, a fresh run would write it anew (atomically:
+# another inode). The checkpoint holds the scenario's hash, so the file itself may not be marked.
+inode_before=$(stat -c %i "$work"/int/*/scenario.toml)
 "$bin" sweep "$work/tiny.toml" "${long[@]}" --jobs 1 --out "$work/int" 2> "$work/int.txt" || fail "continued sweep exited $?"
 grep -q "0 finished already, 1 to run" "$work/int.txt" || fail "continued sweep: $(cat "$work/int.txt")"
-grep -q '^2.5 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(cat "$work/int/sweep.csv")"
-grep -q '"title": "Tiny box, resumed"' "$work"/int/*/summary.json || fail "the interrupted run was not resumed from its checkpoint"
+grep -q '^6 s,0 J/m,1,ok,0,' "$work/int/sweep.csv" || fail "continued run: $(cat "$work/int/sweep.csv")"
+[ "$(stat -c %i "$work"/int/*/scenario.toml)" = "$inode_before" ] || fail "the interrupted run was not resumed from its checkpoint"
 
 # The runs are the sweep's own build even when the binary is replaced mid-sweep (a rebuild).
 cp "$bin" "$work/orehold_copy"

@@ -13,6 +13,10 @@ namespace oh {
 /// The name written to before the rename: path + ".tmp.<pid>".
 std::string temporaryPath(const std::string& path);
 
+/// Deletes what writes killed before their rename left in `dir` and its subfolders: files named
+/// like temporaryPath()'s (NAME.tmp.DIGITS). Returns how many. Throws OutputError.
+int removeTemporaries(const std::string& dir);
+
 /// Writes content to path atomically. Throws OutputError.
 void writeFileAtomically(const std::string& path, const std::string& content);
 

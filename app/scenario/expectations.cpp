@@ -34,10 +34,10 @@ const std::vector<std::string>& resultKeys()
     return keys;
 }
 
-std::vector<ExpectDef> readExpectations(Section& top, const std::vector<std::string>& walls)
+std::vector<ExpectDef> readExpectations(std::vector<Section> tables, const std::vector<std::string>& walls)
 {
     std::vector<ExpectDef> out;
-    for (Section e : top.sections("expect")) {
+    for (Section& e : tables) {
         ExpectDef d;
         d.where = e.location();
         d.key = e.text("key", "");

@@ -29,9 +29,9 @@ struct ExpectOutcome {
     bool passed = false;
 };
 
-/// Reads the [[expect]] tables of a scenario. `walls` are the container's wall names, so that
+/// Reads the [[expect]] tables of a scenario (top.sections("expect")). `walls` are the container's wall names, so that
 /// "walls.<name>.<field>" can be checked before the run. Throws InputError naming file and line.
-std::vector<ExpectDef> readExpectations(Section& top, const std::vector<std::string>& walls);
+std::vector<ExpectDef> readExpectations(std::vector<Section> tables, const std::vector<std::string>& walls);
 
 /// The top-level keys of summary.json's "results" that an expectation may start with (the
 /// runner writes exactly these; a test holds the two together).

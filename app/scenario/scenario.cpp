@@ -1,9 +1,11 @@
 #include "scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "contact_law/contact_law.h"
 #include "errors.h"
@@ -105,32 +107,34 @@ Dim contactDim(const ContactParameter& p, double& per_unit)
     return std::string(p.unit) == "deg" ? Dim::angle : Dim::pressure;
 }
 
-/// A key that only one sub-model reads is an error with another one, saying which it belongs to.
-void requireUsedBy(Section& s, const ContactParameter& p, const ContactLawDef& c)
+/// Does the chosen sub-model read this key? If not, the reader says which choice it belongs to
+/// (`valid only with rolling = "constant_torque" or "epsd"`) should the file give it.
+bool usedHere(Section& s, const ContactParameter& p, const ContactLawDef& c)
 {
     const std::string used_by = p.used_by;  // "slot = name, name"
     const size_t eq = used_by.find(" = ");
-    if (eq == std::string::npos) return;
+    if (eq == std::string::npos) return true;
     const std::string slot = used_by.substr(0, eq);
     for (const ContactChoice& ch : contactChoices()) {
         if (slot != ch.key) continue;
-        const std::string& chosen = c.*ch.value;
-        std::string names = used_by.substr(eq + 3);
-        for (size_t a = 0, b; a <= names.size(); a = b + 2) {
-            b = names.find(", ", a);
-            if (b == std::string::npos) b = names.size();
-            if (names.substr(a, b - a) == chosen) return;
+        std::vector<std::string> names;
+        for (size_t a = eq + 3, b; a <= used_by.size(); a = b + 2) {
+            b = used_by.find(", ", a);
+            if (b == std::string::npos) b = used_by.size();
+            names.push_back(used_by.substr(a, b - a));
         }
-        s.fail(p.key, fmt::format("is used only with {} (this scenario has {} = \"{}\")", used_by, slot, chosen));
+        if (std::find(names.begin(), names.end(), c.*ch.value) != names.end()) return true;
+        s.onlyWhen(p.key, fmt::format("{} = \"{}\"", slot, fmt::join(names, "\" or \"")));
+        return false;
     }
+    return true;
 }
 
 void readContact(Section s, ContactLawDef& c)
 {
     for (const ContactChoice& ch : contactChoices()) c.*ch.value = s.choice(ch.key, c.*ch.value, ch.names());
     for (const ContactParameter& p : contactParameters()) {
-        if (s.has(p.key)) requireUsedBy(s, p, c);
-        if (p.optional && !s.has(p.key)) continue;
+        if (!usedHere(s, p, c) || (p.optional && !s.has(p.key))) continue;
         double& v = p.value ? c.*p.value : (c.*p.optional).emplace(0.0);
         if (*p.unit) {
             double k = 1;
@@ -153,6 +157,8 @@ void readParticles(Section s, ScenarioDef& sc)
         sh.elongation = s.number("elongation", sh.elongation, 1.0, 4.0, "[1, 4]");
         sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
         sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
+    } else {
+        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
     }
     SizeDistributionDef& d = sc.sizes;
     if (s.has("radii")) {
@@ -164,6 +170,7 @@ void readParticles(Section s, ScenarioDef& sc)
         double sum = 0;
         for (double f : d.fractions) sum += f;
         if (std::abs(sum - 1) > 1e-6) s.fail("fractions", fmt::format("sum to {} (allowed: 1)", sum));
+        for (const char* k : {"radius_min", "radius_max", "classes"}) s.onlyWhen(k, "no radii list (radii and fractions replace it)");
     } else {
         d.r_min_m = s.quantity("radius_min", Dim::length, d.r_min_m, 1e-9, 10, "> 0 mm");
         d.r_max_m = s.quantity("radius_max", Dim::length, d.r_max_m, 1e-9, 10, "> 0 mm");
@@ -189,7 +196,9 @@ void readContainer(Section s, ContainerDef& c)
         c.width_m = s.quantity("width", Dim::length, c.width_m, 1e-6, 1e3, "> 0 mm");
         c.height_m = s.quantity("height", Dim::length, c.height_m, 1e-6, 1e3, "> 0 mm");
         c.top = s.flag("top", c.top);
+        s.onlyWhen("walls", "type = \"segments\"");
     } else {
+        for (const char* k : {"width", "height", "top"}) s.onlyWhen(k, "type = \"box\"");
         for (Section w : s.sections("walls")) {
             WallDef wd;
             wd.name = w.text("name", fmt::format("wall{}", c.segments.size()));
@@ -222,7 +231,9 @@ void readProcedure(Section s, ProcedureDef& p, const ScenarioDef& sc)
             bool known = false;
             for (const WallDef& w : containerWalls(sc)) known |= w.name == ev.wall;
             if (!known) e.fail("wall", fmt::format("no wall named \"{}\" in the container", ev.wall));
+            for (const char* k : {"angle", "duration", "method", "pivot"}) e.onlyWhen(k, "type = \"tilt\"");
         } else {
+            e.onlyWhen("wall", "type = \"remove_wall\"");
             ev.angle_rad = e.quantity("angle", Dim::angle, 0, -M_PI / 2, M_PI / 2, "-90 to 90 deg");
             ev.duration_s = e.quantity("duration", Dim::time, ev.duration_s, 1e-6, 1e6, "> 0 s");
             ev.method = e.choice("method", ev.method, {"walls", "gravity"});
@@ -282,21 +293,28 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     ScenarioDef sc;
     sc.file = path;
     Section top(&root, "", origins);
+    top.text("base", ""); // taken out by parseWithBase; known, so that a misspelling is named as such
     sc.title = top.text("title", path);
     sc.seed = uint64_t(top.integer("seed", 1, 0, INT64_MAX));
     sc.world.gravity_m_s2 = Vec2(0, -top.quantity("gravity", Dim::acceleration, 9.81, 0, 1e4, "0 to 10000 m/s2"));
-    readMaterial(top.section("material"), sc.world.material, sc.world.wall_material);
-    readContact(top.section("contact"), sc.world.contact);
-    readParticles(top.section("particles"), sc);
-    readContainer(top.section("container"), sc.container);
-    readProcedure(top.section("procedure"), sc.procedure, sc);
-    readSensors(top.section("sensors"), sc.sensors);
-    readOutput(top.section("output"), sc.output);
-    readTimeStep(top.section("time_step"), sc.world);
+    Section material = top.section("material"), contact = top.section("contact"), particles = top.section("particles"),
+            container = top.section("container"), procedure = top.section("procedure"), sensors = top.section("sensors"),
+            output = top.section("output"), time_step = top.section("time_step");
+    std::vector<Section> expect = top.sections("expect");
+    // Unknown top-level keys first: a misspelt base or section makes the keys it should have
+    // brought look wrong, and the misspelling is the problem to report.
+    top.finish();
+    readMaterial(material, sc.world.material, sc.world.wall_material);
+    readContact(contact, sc.world.contact);
+    readParticles(particles, sc);
+    readContainer(container, sc.container);
+    readProcedure(procedure, sc.procedure, sc);
+    readSensors(sensors, sc.sensors);
+    readOutput(output, sc.output);
+    readTimeStep(time_step, sc.world);
     std::vector<std::string> wall_names;
     for (const WallDef& w : containerWalls(sc)) wall_names.push_back(w.name);
-    sc.expect = readExpectations(top, wall_names);
-    top.finish();
+    sc.expect = readExpectations(std::move(expect), wall_names);
     // Cross-checks that need several sections: the law (its own messages) and the fill.
     try {
         const ContactLaw law = resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
