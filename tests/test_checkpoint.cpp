@@ -1,6 +1,7 @@
 // A checkpoint that is missing, truncated, corrupt, of another format or of another scenario is
 // refused with an InputError saying which, and the file is left as it was.
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -20,6 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A folder of this process's own: ctest -j runs the cases of this file side by side.
+fs::path scratch(const char* name) { return fs::temp_directory_path() / fmt::format("{}_{}", name, getpid()); }
+
 void spit(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 RunOptions optionsFor(const fs::path& dir)
@@ -34,7 +38,7 @@ RunOptions optionsFor(const fs::path& dir)
 const std::string& goodCheckpoint()
 {
     static const std::string bytes = [] {
-        const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_good";
+        const fs::path dir = scratch("orehold_ckpt_good");
         fs::remove_all(dir);
         RunOptions opt = optionsFor(dir);
         opt.stop_at_s = 0.02;
@@ -47,7 +51,7 @@ const std::string& goodCheckpoint()
 /// Resumes the small box (with `sets`) from `bytes`; returns the InputError's message, or "loaded".
 std::string resumeFrom(const std::string& bytes, const std::vector<std::string>& sets = {})
 {
-    const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_bad";
+    const fs::path dir = scratch("orehold_ckpt_bad");
     fs::remove_all(dir);
     fs::create_directories(dir);
     spit(dir / "checkpoint.bin", bytes);
@@ -76,7 +80,7 @@ TEST_CASE("checkpoint: the good one loads, and FNV-1a is the published function"
 TEST_CASE("checkpoint: missing, truncated or corrupt is refused")
 {
     const std::string& good = goodCheckpoint();
-    const fs::path dir = fs::temp_directory_path() / "orehold_ckpt_missing";
+    const fs::path dir = scratch("orehold_ckpt_missing");
     fs::remove_all(dir);
     fs::create_directories(dir);
     CHECK_THROWS_WITH_AS(Runner::resume(loadScenario(kSmallBox, {}), optionsFor(dir)),
