@@ -51,7 +51,7 @@ TEST_CASE("polygon mass properties are exact")
     CHECK(polygonMass(std::vector<Vec2>(irr.v, irr.v + irr.count)).area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12).scale(0));
 }
 
-TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, no rotation drift")
+TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, sinks by m g / K_n, no rotation drift")
 {
     WorldDef def;
     def.contact.rolling = "none";
@@ -63,6 +63,9 @@ TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, no rot
     REQUIRE(w.contacts().wall.size() == 1);
     CHECK(w.contacts().wall[0].points == 2);
     CHECK(std::abs(w.contacts().wall[0].f_n / mg - 1.0) < 1e-6);
+    // A face contact is as stiff as a disc's: each of the two points carries K_n / 2, so the
+    // square sinks by m g / K_n (the centroid sits 4 mm above the face).
+    CHECK(4e-3 - w.particles().pos[0].y() == doctest::Approx(mg / w.law().k_n_pw).epsilon(1e-2));
     CHECK(std::abs(w.particles().angle[0]) < 1e-6);
     CHECK(std::abs(w.particles().angle[0] - angle0) < 1e-9);
 }
