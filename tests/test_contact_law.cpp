@@ -5,6 +5,7 @@
 #include "contact_law/damping.h"
 #include "contact_law/restitution.h"
 #include "errors.h"
+#include "time_step.h"
 #include "scenario/key_table.h"
 
 #include <fstream>
@@ -111,4 +112,26 @@ TEST_CASE("scenarios/README.md carries the [contact] key table generated from th
     REQUIRE(a != std::string::npos);
     REQUIRE(b != std::string::npos);
     CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == contactKeyTable());
+}
+
+TEST_CASE("critical step: the tangential modes of a disc have masses m/6 (pair) and m/3 (wall)")
+{
+    // A disc (I = m r^2 / 2): the tangential mode turns it too, 1/m_t = 1/m + r^2/I = 3/m per
+    // body; a pair of equal discs gives m/6, a disc on a wall m/3. The dashpot C_t is set from the
+    // translational m_eff (m/2, m), so its ratio in the mode is zeta_t sqrt(m_eff / m_t) = sqrt(3) zeta_t.
+    // Walls of the particles' own material: K_n(wall) = K_n(pair), so the pair's mode governs (for
+    // rigid walls, K_n(wall) = 2 K_n(pair) and both modes have the same frequency).
+    WallMaterialDef wall;
+    wall.youngs_modulus_pa = MaterialDef{}.youngs_modulus_pa;
+    const ContactLaw law = resolveContactLaw(ContactLawDef{}, MaterialDef{}, wall);
+    const double m = 0.2, r = 4e-3;
+    auto limit = [](double k, double m_mode, double zeta) {
+        return 2.0 / std::sqrt(k / m_mode) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+    };
+    const double z = law.zeta_t * std::sqrt(3.0);
+    const double expected = std::min(limit(law.kappa * law.k_n_pp, m / 6, z), limit(law.kappa * law.k_n_pw, m / 3, z));
+    const TimeStepLimit lim = criticalTimeStep(law, m, r, 0.5);
+    CHECK(lim.tangential_s == doctest::Approx(expected).epsilon(1e-12).scale(0));
+    CHECK(lim.normal_s == doctest::Approx(std::min(limit(law.k_n_pp, m / 2, law.zeta_n), limit(law.k_n_pw, m, law.zeta_n)))
+                              .epsilon(1e-12).scale(0));
 }
