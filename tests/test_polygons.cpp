@@ -65,7 +65,7 @@ TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, sinks 
     CHECK(std::abs(w.contacts().wall[0].f_n / mg - 1.0) < 1e-6);
     // A face contact is as stiff as a disc's: each of the two points carries K_n / 2, so the
     // square sinks by m g / K_n (the centroid sits 4 mm above the face).
-    CHECK(4e-3 - w.particles().pos[0].y() == doctest::Approx(mg / w.law().k_n_pw).epsilon(1e-2));
+    CHECK(4e-3 - w.particles().pos[0].y() == doctest::Approx(mg / w.law().k_n_pw).epsilon(1e-2).scale(0));
     CHECK(std::abs(w.particles().angle[0]) < 1e-6);
     CHECK(std::abs(w.particles().angle[0] - angle0) < 1e-9);
 }
