@@ -57,8 +57,7 @@ struct Rig {
     void set(double d, const Vec2& v_j, double omega_i, double omega_j)
     {
         Particles& p = w.particles();
-        const Vec2 base = wall ? Vec2::Zero() : Vec2::Zero();
-        p.pos[j()] = base + (wall ? r_j - d : r_i + r_j - d) * n();
+        p.pos[j()] = (wall ? r_j - d : r_i + r_j - d) * n();  // i, or the floor, at the origin
         p.vel[j()] = v_j;
         p.omega[j()] = omega_j;
         if (!wall) {
