@@ -1,0 +1,65 @@
+"""tools/roll_study.py's analysis on made-up data with known answers: the plates' inward normals of
+a square section, and a fake run whose plate force is 100 N/m at rest and 100 + 20 sin during the
+full-amplitude part of the roll (static 100, mean 100, amplitude 20, peak 120), with the cargo's
+centre of mass moved 2 mm to port."""
+import csv
+import json
+import math
+import os
+import shutil
+import sys
+
+sys.path.insert(0, os.path.join(sys.argv[1], "tools"))
+import roll_study  # noqa: E402
+
+work = sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+fails = []
+
+
+def near(what, got, want, tol):
+    if not abs(got - want) <= tol:
+        fails.append(f"{what}: {got} (want {want} +- {tol})")
+
+
+square = {"bottom": ((0, 0), (1, 0)), "right": ((1, 0), (1, 1)), "top": ((1, 1), (0, 1)), "left": ((0, 0), (0, 1))}
+n = roll_study.inward_normals(square)
+for name, want in {"bottom": (0, 1), "right": (-1, 0), "top": (0, -1), "left": (1, 0)}.items():
+    near(f"{name} normal x", n[name][0], want[0], 1e-12)
+    near(f"{name} normal y", n[name][1], want[1], 1e-12)
+
+# The fake run: motion from t0 = 1 s, ramp 0.5 s, duration 3 s (full amplitude over 1.5 to 3.5 s).
+t0, ramp, duration, period = 1.0, 0.5, 3.0, 0.5
+rows = []
+for k in range(0, 5001):
+    t = k * 1e-3
+    full = t0 + ramp <= t <= t0 + duration - ramp
+    f = 100.0 + (20.0 * math.sin(2 * math.pi * (t - t0) / period) if full else 0.0)
+    rows.append({"t_s": t, "bottom_fx_n_m": 0.0, "bottom_fy_n_m": -f})  # the cargo presses the floor down
+with open(os.path.join(work, "series.csv"), "w", newline="") as fh:
+    w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+summary = {"timings": {"events_start_s": t0},
+           "scenario": {"motion": {"ramp_s": ramp, "duration_s": duration}},
+           "results": {"walls": [{"name": "bottom", "normal_force_n_m": 103.0}],
+                       "cargo": {"after_fill": {"centre_of_mass_m": [0.010, 0.05]},
+                                 "final": {"centre_of_mass_m": [0.008, 0.05]}}}}
+with open(os.path.join(work, "summary.json"), "w") as fh:
+    json.dump(summary, fh)
+m = roll_study.run_measures(work, {"bottom": n["bottom"]}, period)
+p = m["plates"]["bottom"]
+near("static", p["static_n_m"], 100.0, 1e-9)
+near("mean during the roll", p["mean_n_m"], 100.0, 0.05)
+near("amplitude", p["amplitude_n_m"], 20.0, 1e-3)
+near("peak", p["peak_n_m"], 120.0, 1e-3)
+near("after", p["after_n_m"], 3.0, 1e-9)
+near("centre of mass shift", m["com_shift_mm"][0], -2.0, 1e-9)
+a = roll_study.aggregate([m, m])
+near("aggregate mean", a["plates"]["bottom"]["amplitude_n_m"][0], p["amplitude_n_m"], 1e-12)
+near("aggregate SE of equal runs", a["plates"]["bottom"]["amplitude_n_m"][1], 0.0, 1e-12)
+for f in fails:
+    print("FAIL", f)
+print(f"roll_study analysis: {len(fails)} failures")
+sys.exit(1 if fails else 0)

@@ -1,0 +1,260 @@
+#!/usr/bin/env python3
+"""The plates' load in a rolling hold against roll amplitude and period (issue 10's study).
+
+For every (amplitude, period) point it writes a scenario that takes SCENARIO (default the model
+hold at 1:100) as its base and adds a harmonic roll in the hold frame about the rule's roll axis
+(Froude-scaled: the periods are full scale), runs it for --seeds seeds with `orehold sweep` (which
+skips finished runs, so an interrupted study continues), and reads each run's series.csv: per
+plate, the normal force before the roll (static), and over the periods at full amplitude (after
+the fade-in, before the fade-out) its mean, its amplitude (max - min) / 2 and its peak; after the
+roll, the change left in the plate's force and in the cargo's centre of mass (a shift). Means
+carry their standard error over the seeds. Writes DIR/roll_study.md, DIR/roll_study.json and,
+where matplotlib is installed, DIR/fig_roll_study.png.
+
+  tools/roll_study.py [--out DIR] [--seeds N] [--jobs N] [--scenario FILE] [--quick] [--analyse-only]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCALE = 0.01             # the model hold is 1:100
+ROLL_AXIS_MM = 123.5     # R = min(D/4 + T_LC/2, D/2) = 12.35 m above the base line (D 24.7 m, T_LC 18.1 m)
+DESIGN_PERIOD_S = 15.64  # the CSR design roll period of this Capesize (scenarios/motion/design_roll.toml)
+FULL = {"amplitudes_deg": [5, 10, 15, 20], "periods_s": [10.0, 20.0], "at_deg": 15}
+QUICK = {"amplitudes_deg": [10, 20], "periods_s": [], "at_deg": 20}
+
+
+def plan(points):
+    """(amplitude deg, full-scale period s): the amplitudes at the design period, then the other
+    periods at one amplitude."""
+    out = [(a, DESIGN_PERIOD_S) for a in points["amplitudes_deg"]]
+    out += [(points["at_deg"], t) for t in points["periods_s"]]
+    return out
+
+
+def point_name(amplitude_deg, period_s):
+    return f"roll_{amplitude_deg:g}deg_{period_s:g}s"
+
+
+def point_toml(base, amplitude_deg, period_s):
+    return f"""# Written by tools/roll_study.py: {base} rolling {amplitude_deg:g} deg at {period_s:g} s (full scale).
+base = "{base}"
+title = "Model hold rolling {amplitude_deg:g} deg at {period_s:g} s (full scale)"
+
+[motion]
+frame = "hold"
+scale = {SCALE}
+centre = ["0 mm", "{ROLL_AXIS_MM} mm"]
+[[motion.roll]]
+amplitude = "{amplitude_deg:g} deg"
+period = "{period_s:g} s"
+
+[output]
+series_every = "0.005 s"
+vtk = false
+pictures = false
+"""
+
+
+def plates(orehold, scenario):
+    """{plate: (a, b)} from the plate table `orehold check` prints."""
+    out = subprocess.run([orehold, "check", scenario], capture_output=True, text=True, check=True).stdout
+    rows = re.findall(r"^\s+(\w+)\s+[-\d.]+\s+[-\d.e]+\s+\(([-\d.e]+), ([-\d.e]+)\) -> \(([-\d.e]+), ([-\d.e]+)\)$", out, re.M)
+    return {r[0]: ((float(r[1]), float(r[2])), (float(r[3]), float(r[4]))) for r in rows}
+
+
+def inward_normals(plate_ends):
+    """Unit normal of each plate pointing into the hold (towards the centroid of the plates' ends;
+    the section is convex)."""
+    pts = [p for ends in plate_ends.values() for p in ends]
+    cx, cy = sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)
+    out = {}
+    for name, ((ax, ay), (bx, by)) in plate_ends.items():
+        tx, ty = bx - ax, by - ay
+        n = math.hypot(tx, ty)
+        nx, ny = -ty / n, tx / n
+        if (cx - ax) * nx + (cy - ay) * ny < 0:
+            nx, ny = -nx, -ny
+        out[name] = (nx, ny)
+    return out
+
+
+def read_series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def plate_load(series, normal):
+    """The plate's normal force (N/m, pressing outwards positive) at each sample: the force the
+    cargo puts on the wall is along minus the inward normal."""
+    nx, ny = normal
+    return lambda name: [-(fx * nx + fy * ny) for fx, fy in zip(series[name + "_fx_n_m"], series[name + "_fy_n_m"])]
+
+
+def window_stats(t, f, t0, t1):
+    """Mean, amplitude (max - min) / 2 and peak of f over t0 <= t <= t1."""
+    v = [x for s, x in zip(t, f) if t0 <= s <= t1]
+    if not v:
+        raise ValueError(f"no sample in [{t0}, {t1}]")
+    return {"mean": statistics.fmean(v), "amplitude": 0.5 * (max(v) - min(v)), "peak": max(v)}
+
+
+def run_measures(run_dir, normals, period_model_s):
+    """Per plate: static, the full-amplitude window's mean / amplitude / peak, the change left after
+    the roll; the centre of mass's shift."""
+    summary = json.load(open(os.path.join(run_dir, "summary.json")))
+    series = read_series(os.path.join(run_dir, "series.csv"))
+    t = series["t_s"]
+    t0 = summary["timings"]["events_start_s"]
+    motion = summary["scenario"]["motion"]
+    ramp, duration = motion["ramp_s"], motion["duration_s"]
+    walls = {w["name"]: w for w in summary["results"]["walls"]}
+    out = {"plates": {}}
+    for name, n in normals.items():
+        f = plate_load(series, n)(name)
+        static = window_stats(t, f, t0 - 0.1, t0)["mean"]
+        full = window_stats(t, f, t0 + ramp, t0 + duration - ramp)
+        out["plates"][name] = {"static_n_m": static, "mean_n_m": full["mean"], "amplitude_n_m": full["amplitude"],
+                               "peak_n_m": full["peak"], "after_n_m": walls[name]["normal_force_n_m"] - static}
+    cargo = summary["results"]["cargo"]
+    (x0, y0), (x1, y1) = cargo["after_fill"]["centre_of_mass_m"], cargo["final"]["centre_of_mass_m"]
+    out["com_shift_mm"] = [1e3 * (x1 - x0), 1e3 * (y1 - y0)]
+    out["period_model_s"] = period_model_s
+    return out
+
+
+def mean_se(values):
+    m = statistics.fmean(values)
+    return m, (statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else float("nan"))
+
+
+def fmt_mse(values, digits=0):
+    m, se = mean_se(values)
+    return f"{m:.{digits}f} +- {se:.{digits}f}"
+
+
+def aggregate(per_run):
+    """Per plate and measure: mean and SE over the runs."""
+    out = {"seeds": len(per_run), "plates": {}}
+    for name in per_run[0]["plates"]:
+        out["plates"][name] = {k: mean_se([r["plates"][name][k] for r in per_run]) for k in per_run[0]["plates"][name]}
+    out["com_shift_x_mm"] = mean_se([r["com_shift_mm"][0] for r in per_run])
+    return out
+
+
+PLATES = ["inner_bottom", "hopper_port", "hopper_stbd", "side_port", "side_stbd", "topside_port", "topside_stbd"]
+
+
+def write_report(out_dir, rows, seeds, base):
+    lines = [
+        "# Plate loads in a rolling hold",
+        "",
+        f"Written by `tools/roll_study.py` from the runs under `{out_dir}`. Base scenario: `{os.path.relpath(base, ROOT)}` "
+        f"(a Capesize hold section at 1:100, about 790 discs). Roll in the hold frame about the rule's roll axis "
+        f"({ROLL_AXIS_MM / 10:g} m above the base line at full scale), Froude-scaled: periods below are full scale "
+        f"(model scale x {math.sqrt(SCALE):g}). Each run fades the roll in over one period, rolls three periods at full "
+        f"amplitude and fades it out over one. Every number is the mean +- standard error over {seeds} seeds (seeds 1 to "
+        f"{seeds}); forces are normal forces on the plate, N per metre of hold length at model scale.",
+        "",
+        "- static: before the roll; amplitude: (max - min) / 2 over the three full-amplitude periods; "
+        "ratio: amplitude / static; after: the force left changed once the hold is back upright; "
+        "COM: the cargo's centre of mass across the hold, final minus after filling (a shift to port is negative).",
+        "",
+    ]
+    for name in PLATES:
+        if name not in rows[0][2]["plates"]:
+            continue
+        lines += [f"## {name}", "",
+                  "| roll (deg) | period (s) | static (N/m) | mean during roll | amplitude | ratio | peak | after |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for a, t, agg, per_run in rows:
+            p = [r["plates"][name] for r in per_run]
+            lines.append(
+                f"| {a:g} | {t:g} | {fmt_mse([x['static_n_m'] for x in p])} | {fmt_mse([x['mean_n_m'] for x in p])} | "
+                f"{fmt_mse([x['amplitude_n_m'] for x in p])} | "
+                f"{fmt_mse([x['amplitude_n_m'] / x['static_n_m'] if x['static_n_m'] > 0 else float('nan') for x in p], 2)} | "
+                f"{fmt_mse([x['peak_n_m'] for x in p])} | {fmt_mse([x['after_n_m'] for x in p])} |")
+        lines.append("")
+    lines += ["## Cargo shift", "", "| roll (deg) | period (s) | COM shift across (mm) | seeds |", "| --- | --- | --- | --- |"]
+    for a, t, agg, per_run in rows:
+        lines.append(f"| {a:g} | {t:g} | {fmt_mse([r['com_shift_mm'][0] for r in per_run], 2)} | {len(per_run)} |")
+    lines.append("")
+    if os.path.exists(os.path.join(out_dir, "fig_roll_study.png")):
+        lines += ["![plate load amplitude](fig_roll_study.png)", ""]
+    with open(os.path.join(out_dir, "roll_study.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def figure(out_dir, rows):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib is missing (Debian: python3-matplotlib): no figure", file=sys.stderr)
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    at_deg = max((r[0] for r in rows if r[1] != DESIGN_PERIOD_S), default=None)
+    panels = ((axes[0], [r for r in rows if r[1] == DESIGN_PERIOD_S], 0),
+              (axes[1], [r for r in rows if r[0] == at_deg], 1))
+    for ax, sel, x in panels:
+        for name in ["inner_bottom", "hopper_port", "side_port", "topside_port"]:
+            pts = sorted((r[x], r[2]["plates"][name]["amplitude_n_m"]) for r in sel)
+            if pts:
+                ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts], marker="o",
+                            capsize=3, label=name)
+    axes[0].set(xlabel="roll amplitude (deg), period 15.64 s", ylabel="normal force amplitude (N/m, model)")
+    axes[1].set(xlabel=f"roll period, full scale (s), amplitude {at_deg} deg", ylabel="normal force amplitude (N/m, model)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig_roll_study.png"), dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(ROOT, "runs", "roll_study"))
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "hold", "model_hold.toml"))
+    ap.add_argument("--orehold", default=os.path.join(ROOT, "build", "orehold"))
+    ap.add_argument("--quick", action="store_true", help="two amplitudes at the design period")
+    ap.add_argument("--analyse-only", action="store_true", help="read the runs already in --out")
+    a = ap.parse_args()
+    base = os.path.abspath(a.scenario)
+    os.makedirs(a.out, exist_ok=True)
+    normals = inward_normals({k: v for k, v in plates(a.orehold, base).items() if k in PLATES})
+    rows = []
+    for amp, period in plan(QUICK if a.quick else FULL):
+        name = point_name(amp, period)
+        toml = os.path.join(a.out, name + ".toml")
+        with open(toml, "w") as f:
+            f.write(point_toml(base, amp, period))
+        runs = os.path.join(a.out, name)
+        if not a.analyse_only:
+            subprocess.run([a.orehold, "sweep", toml, "--seeds", str(a.seeds), "--jobs", str(a.jobs), "--out", runs], check=True)
+        sweep = json.load(open(os.path.join(runs, "sweep.json")))
+        done = [os.path.join(runs, r["dir"]) for r in sweep["runs"] if r["exit_code"] in (0, 5)]
+        if not done:
+            sys.exit(f"{runs}: no finished run")
+        per_run = [run_measures(d, normals, period * math.sqrt(SCALE)) for d in done]
+        rows.append((amp, period, aggregate(per_run), per_run))
+        print(f"{name}: {len(done)} runs; inner_bottom amplitude {fmt_mse([r['plates']['inner_bottom']['amplitude_n_m'] for r in per_run])} N/m")
+    figure(a.out, rows)
+    write_report(a.out, rows, min(len(r[3]) for r in rows), base)
+    with open(os.path.join(a.out, "roll_study.json"), "w") as f:
+        json.dump([{"amplitude_deg": r[0], "period_s": r[1], "seeds": len(r[3]), "runs": r[3]} for r in rows], f, indent=1)
+    print(f"{a.out}/roll_study.md")
+
+
+if __name__ == "__main__":
+    main()
