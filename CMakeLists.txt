@@ -150,7 +150,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_run_page.cpp
     tests/test_scenario_errors.cpp
     tests/test_threads.cpp
-
+    tests/test_box2d_contained.cpp
     tests/test_shift_detector.cpp
     tests/test_tilt.cpp
     tests/test_surface_fit.cpp
@@ -159,6 +159,15 @@ if(OREHOLD_BUILD_TESTS)
   )
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
   target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Every adapters header, for tests/test_box2d_contained.cpp (a new header is checked too).
+  file(GLOB _orehold_adapter_headers RELATIVE ${PROJECT_SOURCE_DIR}/adapters CONFIGURE_DEPENDS
+       adapters/*.h adapters/*/*.h)
+  set(_includes "")
+  foreach(h ${_orehold_adapter_headers})
+    string(APPEND _includes "#include \"${h}\"\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/all_adapter_headers.h CONTENT "${_includes}")
+  target_include_directories(orehold_tests PRIVATE ${CMAKE_BINARY_DIR}/generated)
   include(${doctest_DIR}/doctest.cmake)
   # Test cases in the doctest suite "slow" (settled packings of hundreds of particles) get the
   # ctest label `slow`, as the command-line runs below: tools/sanitize leaves them out.

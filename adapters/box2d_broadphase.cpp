@@ -1,31 +1,56 @@
 #include "box2d_broadphase.h"
 
 #include <box2d/b2_common.h>
+#include <box2d/b2_dynamic_tree.h>
 
 namespace oh {
+namespace {
 
-Box2dBroadphase::Box2dBroadphase(double skin_m) : scale_(b2_aabbExtension / skin_m), tree_(std::make_unique<b2DynamicTree>()) {}
-
-void Box2dBroadphase::clear() { tree_ = std::make_unique<b2DynamicTree>(); }
-
-b2AABB Box2dBroadphase::toBox2d(const Vec2& lo, const Vec2& hi) const
+b2AABB toBox2d(double scale, const Vec2& lo, const Vec2& hi)
 {
     b2AABB box;
-    box.lowerBound.Set(static_cast<float>(lo.x() * scale_), static_cast<float>(lo.y() * scale_));
-    box.upperBound.Set(static_cast<float>(hi.x() * scale_), static_cast<float>(hi.y() * scale_));
+    box.lowerBound.Set(static_cast<float>(lo.x() * scale), static_cast<float>(lo.y() * scale));
+    box.upperBound.Set(static_cast<float>(hi.x() * scale), static_cast<float>(hi.y() * scale));
     return box;
 }
 
+} // namespace
+
+struct Box2dBroadphase::Tree : b2DynamicTree {};
+
+Box2dBroadphase::Box2dBroadphase(double skin_m) : scale_(b2_aabbExtension / skin_m), tree_(std::make_unique<Tree>()) {}
+Box2dBroadphase::~Box2dBroadphase() = default;
+Box2dBroadphase::Box2dBroadphase(Box2dBroadphase&&) noexcept = default;
+Box2dBroadphase& Box2dBroadphase::operator=(Box2dBroadphase&&) noexcept = default;
+
+void Box2dBroadphase::clear() { tree_ = std::make_unique<Tree>(); }
+
 int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
 {
-    return tree_->CreateProxy(toBox2d(lo, hi), reinterpret_cast<void*>(static_cast<intptr_t>(body)));
+    return tree_->CreateProxy(toBox2d(scale_, lo, hi), reinterpret_cast<void*>(static_cast<intptr_t>(body)));
 }
 
 bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement)
 {
     const b2Vec2 d(static_cast<float>(displacement.x() * scale_),
                    static_cast<float>(displacement.y() * scale_));
-    return tree_->MoveProxy(proxy, toBox2d(lo, hi), d);
+    return tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
+}
+
+void Box2dBroadphase::queryOverlaps(int proxy, OverlapFn fn, void* context) const
+{
+    struct Query {
+        const b2DynamicTree* tree;
+        int self;
+        OverlapFn fn;
+        void* context;
+        bool QueryCallback(int32 id)
+        {
+            if (id != self) fn(context, static_cast<BodyRef>(reinterpret_cast<intptr_t>(tree->GetUserData(id))));
+            return true;
+        }
+    } q{tree_.get(), proxy, fn, context};
+    tree_->Query(&q, tree_->GetFatAABB(proxy));
 }
 
 void Box2dBroadphase::remove(int proxy) { tree_->DestroyProxy(proxy); }

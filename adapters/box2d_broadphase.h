@@ -8,10 +8,12 @@
 //
 // A body is reinserted only when it leaves its fat AABB; only then can a pair appear or vanish,
 // so the contact lists consult the tree only for bodies that moved (see contact_list.h).
+//
+// The tree lives behind a pointer to an incomplete type, so that Box2D's headers stay inside
+// adapters/*.cpp: no header outside adapters/ sees Box2D, through this one or world.h.
 #include <cstdint>
 #include <memory>
-
-#include <box2d/b2_dynamic_tree.h>
+#include <type_traits>
 
 #include "vec2.h"
 
@@ -27,6 +29,9 @@ class Box2dBroadphase {
 public:
     /// skin_m: the fat-AABB margin in metres that Box2D's fixed b2_aabbExtension is made to mean.
     explicit Box2dBroadphase(double skin_m);
+    ~Box2dBroadphase();
+    Box2dBroadphase(Box2dBroadphase&&) noexcept;
+    Box2dBroadphase& operator=(Box2dBroadphase&&) noexcept;
 
     /// Inserts a body with the tight box [lo, hi] (m); returns its proxy id.
     int add(BodyRef body, const Vec2& lo, const Vec2& hi);
@@ -43,26 +48,19 @@ public:
     template <class F>
     void forEachOverlap(int proxy, F&& cb) const
     {
-        struct Query {
-            const b2DynamicTree* tree;
-            int self;
-            F* cb;
-            bool QueryCallback(int32 id)
-            {
-                if (id != self) (*cb)(static_cast<BodyRef>(reinterpret_cast<intptr_t>(tree->GetUserData(id))));
-                return true;
-            }
-        } q{tree_.get(), proxy, &cb};
-        tree_->Query(&q, tree_->GetFatAABB(proxy));
+        using Fn = std::remove_reference_t<F>;
+        queryOverlaps(proxy, [](void* c, BodyRef other) { (*static_cast<Fn*>(c))(other); }, &cb);
     }
 
     double unitsPerMetre() const { return scale_; }
 
 private:
-    b2AABB toBox2d(const Vec2& lo, const Vec2& hi) const;
+    using OverlapFn = void (*)(void* context, BodyRef other);
+    void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
+    struct Tree; ///< b2DynamicTree (box2d_broadphase.cpp)
     double scale_;
-    std::unique_ptr<b2DynamicTree> tree_;
+    std::unique_ptr<Tree> tree_;
 };
 
 } // namespace oh
