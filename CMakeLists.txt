@@ -214,6 +214,7 @@ if(OREHOLD_BUILD_TESTS)
   set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   add_test(NAME runs_index COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/runs_index_test.py ${PROJECT_SOURCE_DIR}
                                    ${CMAKE_BINARY_DIR}/runs_index_test)
-  add_test(NAME roll_study COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/roll_study_test.py ${PROJECT_SOURCE_DIR}
+  orehold_python_with(OREHOLD_NUMPY_PYTHON numpy)
+  add_test(NAME roll_study COMMAND ${OREHOLD_NUMPY_PYTHON} ${PROJECT_SOURCE_DIR}/tests/roll_study_test.py ${PROJECT_SOURCE_DIR}
                                    ${CMAKE_BINARY_DIR}/roll_study_test)
 endif()

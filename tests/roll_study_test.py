@@ -1,7 +1,8 @@
 """tools/roll_study.py's analysis on made-up data with known answers: the plates' inward normals of
-a square section, and a fake run whose plate force is 100 N/m at rest and 100 + 20 sin during the
-full-amplitude part of the roll (static 100, mean 100, amplitude 20, peak 120), with the cargo's
-centre of mass moved 2 mm to port."""
+a square section, and a fake run whose plate force is 100 N/m at rest and, during the roll,
+100 + 4 (t - t0) + 20 sin(w (t - t0) - 30 deg) + 5 sin(2 w (t - t0)): creep, a first harmonic
+lagging the roll by 30 deg and a second one, which the fit must take apart; the cargo's centre of
+mass moved 2 mm to port."""
 import csv
 import json
 import math
@@ -34,8 +35,8 @@ t0, ramp, duration, period = 1.0, 0.5, 3.0, 0.5
 rows = []
 for k in range(0, 5001):
     t = k * 1e-3
-    full = t0 + ramp <= t <= t0 + duration - ramp
-    f = 100.0 + (20.0 * math.sin(2 * math.pi * (t - t0) / period) if full else 0.0)
+    w, u = 2 * math.pi / period, t - t0
+    f = 100.0 + (4.0 * u + 20.0 * math.sin(w * u - math.radians(30)) + 5.0 * math.sin(2 * w * u) if t > t0 else 0.0)
     rows.append({"t_s": t, "bottom_fx_n_m": 0.0, "bottom_fy_n_m": -f})  # the cargo presses the floor down
 with open(os.path.join(work, "series.csv"), "w", newline="") as fh:
     w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -51,14 +52,19 @@ with open(os.path.join(work, "summary.json"), "w") as fh:
 m = roll_study.run_measures(work, {"bottom": n["bottom"]}, period)
 p = m["plates"]["bottom"]
 near("static", p["static_n_m"], 100.0, 1e-9)
-near("mean during the roll", p["mean_n_m"], 100.0, 0.05)
-near("amplitude", p["amplitude_n_m"], 20.0, 1e-3)
-near("peak", p["peak_n_m"], 120.0, 1e-3)
+# The window is 1.5 to 3.5 s: mean 100 + 4 x 1.5 (its middle is 1.5 s after t0).
+near("mean during the roll", p["mean_n_m"], 106.0, 1e-6)
+near("first harmonic", p["amplitude_1_n_m"], 20.0, 1e-6)
+near("its lag", p["lag_deg"], 30.0, 1e-6)
+near("second harmonic", p["amplitude_2_n_m"], 5.0, 1e-6)
+peak = max(100.0 + 4.0 * (k * 1e-3 - t0) + 20.0 * math.sin(2 * math.pi * (k * 1e-3 - t0) / period - math.radians(30))
+           + 5.0 * math.sin(4 * math.pi * (k * 1e-3 - t0) / period) for k in range(1500, 3501))
+near("peak", p["peak_n_m"], peak, 1e-9)
 near("after", p["after_n_m"], 3.0, 1e-9)
 near("centre of mass shift", m["com_shift_mm"][0], -2.0, 1e-9)
 a = roll_study.aggregate([m, m])
-near("aggregate mean", a["plates"]["bottom"]["amplitude_n_m"][0], p["amplitude_n_m"], 1e-12)
-near("aggregate SE of equal runs", a["plates"]["bottom"]["amplitude_n_m"][1], 0.0, 1e-12)
+near("aggregate mean", a["plates"]["bottom"]["amplitude_1_n_m"][0], p["amplitude_1_n_m"], 1e-12)
+near("aggregate SE of equal runs", a["plates"]["bottom"]["amplitude_1_n_m"][1], 0.0, 1e-12)
 for f in fails:
     print("FAIL", f)
 print(f"roll_study analysis: {len(fails)} failures")

@@ -6,8 +6,8 @@ hold at 1:100) as its base and adds a harmonic roll in the hold frame about the 
 (Froude-scaled: the periods are full scale), runs it for --seeds seeds with `orehold sweep` (which
 skips finished runs, so an interrupted study continues), and reads each run's series.csv: per
 plate, the normal force before the roll (static), and over the periods at full amplitude (after
-the fade-in, before the fade-out) its mean, its amplitude (max - min) / 2 and its peak; after the
-roll, the change left in the plate's force and in the cargo's centre of mass (a shift). Means
+the fade-in, before the fade-out) a fit of its mean, creep and the roll's first two harmonics
+(amplitudes, the first's lag behind the roll) and its peak; after the roll, the change left in the plate's force and in the cargo's centre of mass (a shift). Means
 carry their standard error over the seeds. Writes DIR/roll_study.md, DIR/roll_study.json and,
 where matplotlib is installed, DIR/fig_roll_study.png.
 
@@ -99,12 +99,27 @@ def plate_load(series, normal):
     return lambda name: [-(fx * nx + fy * ny) for fx, fy in zip(series[name + "_fx_n_m"], series[name + "_fy_n_m"])]
 
 
-def window_stats(t, f, t0, t1):
-    """Mean, amplitude (max - min) / 2 and peak of f over t0 <= t <= t1."""
-    v = [x for s, x in zip(t, f) if t0 <= s <= t1]
-    if not v:
-        raise ValueError(f"no sample in [{t0}, {t1}]")
-    return {"mean": statistics.fmean(v), "amplitude": 0.5 * (max(v) - min(v)), "peak": max(v)}
+def window_fit(t, f, t0, t1, period):
+    """Over t0 <= t <= t1: the least-squares fit f = a + b (t - t0) + sum_k c_k sin(k w (t - t0) - phi_k),
+    k = 1, 2, w = 2 pi / period (the roll's frequency and its double: a symmetric plate such as
+    the inner bottom answers at twice the roll's frequency; the linear term takes the packing's
+    slow creep out). Returns the mean a + b (t1 - t0) / 2, the first and second harmonic's
+    amplitudes c_1, c_2, the first's phase lag phi_1 behind the roll (deg; the roll is
+    sin(w (t - t0)) once faded in) and the largest value."""
+    import numpy as np
+    sel = [(s - t0, x) for s, x in zip(t, f) if t0 <= s <= t1]
+    if len(sel) < 8:
+        raise ValueError(f"{len(sel)} samples in [{t0}, {t1}]: too few to fit")
+    tt, y = np.array([s for s, _ in sel]), np.array([x for _, x in sel])
+    w = 2 * math.pi / period
+    cols = [np.ones_like(tt), tt]
+    for k in (1, 2):
+        cols += [np.sin(k * w * tt), np.cos(k * w * tt)]
+    c = np.linalg.lstsq(np.stack(cols, axis=1), y, rcond=None)[0]
+    # c_k sin(k w t - phi) = c_k cos(phi) sin(k w t) - c_k sin(phi) cos(k w t)
+    return {"mean": c[0] + c[1] * 0.5 * (tt[-1] + tt[0]), "amplitude_1": math.hypot(c[2], c[3]),
+            "amplitude_2": math.hypot(c[4], c[5]), "lag_deg": math.degrees(math.atan2(-c[3], c[2])),
+            "peak": float(y.max())}
 
 
 def run_measures(run_dir, normals, period_model_s):
@@ -120,9 +135,12 @@ def run_measures(run_dir, normals, period_model_s):
     out = {"plates": {}}
     for name, n in normals.items():
         f = plate_load(series, n)(name)
-        static = window_stats(t, f, t0 - 0.1, t0)["mean"]
-        full = window_stats(t, f, t0 + ramp, t0 + duration - ramp)
-        out["plates"][name] = {"static_n_m": static, "mean_n_m": full["mean"], "amplitude_n_m": full["amplitude"],
+        static = statistics.fmean([x for s, x in zip(t, f) if t0 - 0.1 <= s <= t0])
+        # The full-amplitude periods: after the fade-in, before the fade-out; whole periods from
+        # t0 + ramp, so the roll there is sin(w (t - t0)) with the phase the fit refers to.
+        full = window_fit(t, f, t0 + ramp, t0 + duration - ramp, period_model_s)
+        out["plates"][name] = {"static_n_m": static, "mean_n_m": full["mean"], "amplitude_1_n_m": full["amplitude_1"],
+                               "amplitude_2_n_m": full["amplitude_2"], "lag_deg": full["lag_deg"],
                                "peak_n_m": full["peak"], "after_n_m": walls[name]["normal_force_n_m"] - static}
     cargo = summary["results"]["cargo"]
     (x0, y0), (x1, y1) = cargo["after_fill"]["centre_of_mass_m"], cargo["final"]["centre_of_mass_m"]
@@ -164,24 +182,29 @@ def write_report(out_dir, rows, seeds, base):
         f"amplitude and fades it out over one. Every number is the mean +- standard error over {seeds} seeds (seeds 1 to "
         f"{seeds}); forces are normal forces on the plate, N per metre of hold length at model scale.",
         "",
-        "- static: before the roll; amplitude: (max - min) / 2 over the three full-amplitude periods; "
-        "ratio: amplitude / static; after: the force left changed once the hold is back upright; "
-        "COM: the cargo's centre of mass across the hold, final minus after filling (a shift to port is negative).",
+        "- static: the plate's normal force over the 0.1 s before the roll; during the roll, over the three "
+        "full-amplitude periods, a least-squares fit of mean + creep + the roll's first and second harmonics: "
+        "mean, amplitude 1 (at the roll's frequency), lag (of that harmonic behind the roll, deg: about 0 for a plate "
+        "the cargo leans on when the hold rolls to port, 180 for its starboard twin), ratio (amplitude 1 / static), "
+        "amplitude 2 (at twice the frequency: the inner bottom's answer to a symmetric roll), peak (the largest "
+        "sample); after: the force left changed once the hold is back upright; COM: the cargo's centre of mass "
+        "across the hold, final minus after filling (to port negative).",
         "",
     ]
     for name in PLATES:
         if name not in rows[0][2]["plates"]:
             continue
         lines += [f"## {name}", "",
-                  "| roll (deg) | period (s) | static (N/m) | mean during roll | amplitude | ratio | peak | after |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+                  "| roll (deg) | period (s) | static (N/m) | mean | amplitude 1 | lag (deg) | ratio | amplitude 2 | peak | after |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for a, t, agg, per_run in rows:
             p = [r["plates"][name] for r in per_run]
+            ratio = [x["amplitude_1_n_m"] / x["static_n_m"] if x["static_n_m"] > 0 else float("nan") for x in p]
             lines.append(
                 f"| {a:g} | {t:g} | {fmt_mse([x['static_n_m'] for x in p])} | {fmt_mse([x['mean_n_m'] for x in p])} | "
-                f"{fmt_mse([x['amplitude_n_m'] for x in p])} | "
-                f"{fmt_mse([x['amplitude_n_m'] / x['static_n_m'] if x['static_n_m'] > 0 else float('nan') for x in p], 2)} | "
-                f"{fmt_mse([x['peak_n_m'] for x in p])} | {fmt_mse([x['after_n_m'] for x in p])} |")
+                f"{fmt_mse([x['amplitude_1_n_m'] for x in p], 1)} | {fmt_mse([x['lag_deg'] for x in p])} | "
+                f"{fmt_mse(ratio, 2)} | {fmt_mse([x['amplitude_2_n_m'] for x in p], 1)} | "
+                f"{fmt_mse([x['peak_n_m'] for x in p])} | {fmt_mse([x['after_n_m'] for x in p], 1)} |")
         lines.append("")
     lines += ["## Cargo shift", "", "| roll (deg) | period (s) | COM shift across (mm) | seeds |", "| --- | --- | --- | --- |"]
     for a, t, agg, per_run in rows:
@@ -206,11 +229,12 @@ def figure(out_dir, rows):
     panels = ((axes[0], [r for r in rows if r[1] == DESIGN_PERIOD_S], 0),
               (axes[1], [r for r in rows if r[0] == at_deg], 1))
     for ax, sel, x in panels:
-        for name in ["inner_bottom", "hopper_port", "side_port", "topside_port"]:
-            pts = sorted((r[x], r[2]["plates"][name]["amplitude_n_m"]) for r in sel)
+        for name, key in (("inner_bottom", "amplitude_2_n_m"), ("hopper_port", "amplitude_1_n_m"),
+                          ("side_port", "amplitude_1_n_m"), ("topside_port", "amplitude_1_n_m")):
+            pts = sorted((r[x], r[2]["plates"][name][key]) for r in sel)
             if pts:
                 ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts], marker="o",
-                            capsize=3, label=name)
+                            capsize=3, label=f"{name} ({'2nd' if key.startswith('amplitude_2') else '1st'} harmonic)")
     axes[0].set(xlabel="roll amplitude (deg), period 15.64 s", ylabel="normal force amplitude (N/m, model)")
     axes[1].set(xlabel=f"roll period, full scale (s), amplitude {at_deg} deg", ylabel="normal force amplitude (N/m, model)")
     for ax in axes:
@@ -248,7 +272,7 @@ def main():
             sys.exit(f"{runs}: no finished run")
         per_run = [run_measures(d, normals, period * math.sqrt(SCALE)) for d in done]
         rows.append((amp, period, aggregate(per_run), per_run))
-        print(f"{name}: {len(done)} runs; inner_bottom amplitude {fmt_mse([r['plates']['inner_bottom']['amplitude_n_m'] for r in per_run])} N/m")
+        print(f"{name}: {len(done)} runs; hopper_port amplitude {fmt_mse([r['plates']['hopper_port']['amplitude_1_n_m'] for r in per_run], 1)} N/m")
     figure(a.out, rows)
     write_report(a.out, rows, min(len(r[3]) for r in rows), base)
     with open(os.path.join(a.out, "roll_study.json"), "w") as f:
