@@ -65,6 +65,8 @@ near("centre of mass shift", m["com_shift_mm"][0], -2.0, 1e-9)
 a = roll_study.aggregate([m, m])
 near("aggregate mean", a["plates"]["bottom"]["amplitude_1_n_m"][0], p["amplitude_1_n_m"], 1e-12)
 near("aggregate SE of equal runs", a["plates"]["bottom"]["amplitude_1_n_m"][1], 0.0, 1e-12)
+u = roll_study.unwrap_about_mean([-170.0, 170.0, 178.0])
+near("lags across 180 deg", sum(u) / 3, 179.333333333333, 1e-9)
 for f in fails:
     print("FAIL", f)
 print(f"roll_study analysis: {len(fails)} failures")

@@ -117,7 +117,8 @@ def window_fit(t, f, t0, t1, period):
         cols += [np.sin(k * w * tt), np.cos(k * w * tt)]
     c = np.linalg.lstsq(np.stack(cols, axis=1), y, rcond=None)[0]
     # c_k sin(k w t - phi) = c_k cos(phi) sin(k w t) - c_k sin(phi) cos(k w t)
-    return {"mean": c[0] + c[1] * 0.5 * (tt[-1] + tt[0]), "amplitude_1": math.hypot(c[2], c[3]),
+    c = [float(x) for x in c]
+    return {"mean": c[0] + c[1] * 0.5 * float(tt[-1] + tt[0]), "amplitude_1": math.hypot(c[2], c[3]),
             "amplitude_2": math.hypot(c[4], c[5]), "lag_deg": math.degrees(math.atan2(-c[3], c[2])),
             "peak": float(y.max())}
 
@@ -154,7 +155,17 @@ def mean_se(values):
     return m, (statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else float("nan"))
 
 
+def unwrap_about_mean(angles_deg):
+    """Angles turned by whole turns to lie within 180 deg of their circular mean, so that -170 and
+    170 average to 180, not 0."""
+    c = math.degrees(math.atan2(sum(math.sin(math.radians(a)) for a in angles_deg),
+                                sum(math.cos(math.radians(a)) for a in angles_deg)))
+    return [c + ((a - c + 180.0) % 360.0 - 180.0) for a in angles_deg]
+
+
 def fmt_mse(values, digits=0):
+    if not all(math.isfinite(v) for v in values):
+        return "-"
     m, se = mean_se(values)
     return f"{m:.{digits}f} +- {se:.{digits}f}"
 
@@ -202,8 +213,8 @@ def write_report(out_dir, rows, seeds, base):
             ratio = [x["amplitude_1_n_m"] / x["static_n_m"] if x["static_n_m"] > 0 else float("nan") for x in p]
             lines.append(
                 f"| {a:g} | {t:g} | {fmt_mse([x['static_n_m'] for x in p])} | {fmt_mse([x['mean_n_m'] for x in p])} | "
-                f"{fmt_mse([x['amplitude_1_n_m'] for x in p], 1)} | {fmt_mse([x['lag_deg'] for x in p])} | "
-                f"{fmt_mse(ratio, 2)} | {fmt_mse([x['amplitude_2_n_m'] for x in p], 1)} | "
+                f"{fmt_mse([x['amplitude_1_n_m'] for x in p], 1)} | {fmt_mse(unwrap_about_mean([x['lag_deg'] for x in p]))} | "
+                f"{fmt_mse(ratio, 3)} | {fmt_mse([x['amplitude_2_n_m'] for x in p], 1)} | "
                 f"{fmt_mse([x['peak_n_m'] for x in p])} | {fmt_mse([x['after_n_m'] for x in p], 1)} |")
         lines.append("")
     lines += ["## Cargo shift", "", "| roll (deg) | period (s) | COM shift across (mm) | seeds |", "| --- | --- | --- | --- |"]
@@ -239,7 +250,8 @@ def figure(out_dir, rows):
     axes[1].set(xlabel=f"roll period, full scale (s), amplitude {at_deg} deg", ylabel="normal force amplitude (N/m, model)")
     for ax in axes:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "fig_roll_study.png"), dpi=110)
 
@@ -264,6 +276,9 @@ def main():
         with open(toml, "w") as f:
             f.write(point_toml(base, amp, period))
         runs = os.path.join(a.out, name)
+        if a.analyse_only and not os.path.exists(os.path.join(runs, "sweep.json")):
+            print(f"{name}: not run yet, left out")
+            continue
         if not a.analyse_only:
             subprocess.run([a.orehold, "sweep", toml, "--seeds", str(a.seeds), "--jobs", str(a.jobs), "--out", runs], check=True)
         sweep = json.load(open(os.path.join(runs, "sweep.json")))
