@@ -280,7 +280,11 @@ def main():
             print(f"{name}: not run yet, left out")
             continue
         if not a.analyse_only:
-            subprocess.run([a.orehold, "sweep", toml, "--seeds", str(a.seeds), "--jobs", str(a.jobs), "--out", runs], check=True)
+            # Exit 5: a run missed one of the base scenario's [[expect]] (its static values), which a
+            # roll may well do; the run itself finished.
+            rc = subprocess.run([a.orehold, "sweep", toml, "--seeds", str(a.seeds), "--jobs", str(a.jobs), "--out", runs]).returncode
+            if rc not in (0, 5):
+                sys.exit(f"{name}: orehold sweep failed ({rc})")
         sweep = json.load(open(os.path.join(runs, "sweep.json")))
         done = [os.path.join(runs, r["dir"]) for r in sweep["runs"] if r["exit_code"] in (0, 5)]
         if not done:
