@@ -135,6 +135,7 @@ int Runner::run()
 void Runner::stepOnce()
 {
     applyGravityTilt();
+    applyWallTilt();
     if (pouring() && world_->time() >= clock_.pour.next_batch_s - 0.5 * world_->timeStep()) pourNextBatch();
     applyMotion();
     world_->step();
@@ -261,6 +262,13 @@ void Runner::applyGravityTilt()
 {
     if (gravity_tilt_.time_s.empty()) return;
     world_->setGravity(gravityInTiltedHold(sc_.world.gravity_m_s2, gravity_tilt_.angleAt(world_->time() + world_->timeStep())));
+}
+
+void Runner::applyWallTilt()
+{
+    // Derived from the schedule at the step's end, as the walls' own rate: a resumed run needs
+    // nothing saved.
+    if (!wall_tilt_.time_s.empty()) world_->setLockedSpin(wall_tilt_.rateAt(world_->time() + world_->timeStep()));
 }
 
 void Runner::applyMotion()

@@ -81,6 +81,9 @@ private:
     /// The cargo now, and its surface profile across the container's extent.
     CargoShape cargoNow(SurfaceProfile& profile) const;
     void applyGravityTilt();
+    /// Tilt by walls: a disc the paper's cap locks turns with the walls (World::setLockedSpin),
+    /// as it does at rest in a tilt by gravity, where the container does not turn.
+    void applyWallTilt();
     /// The motion for the next step. Hold frame: gravity turned by -roll and the frame's
     /// fictitious forces; inertial frame: the spin of locked discs (the walls move by themselves).
     void applyMotion();

@@ -5,13 +5,30 @@
 
 namespace oh {
 
+namespace {
+
+/// The knot k that ends the ramp holding t (time_s[k-1] <= t < time_s[k]); 0 outside the knots.
+size_t rampEnd(const std::vector<double>& time_s, double t)
+{
+    if (time_s.empty() || t <= time_s.front() || t >= time_s.back()) return 0;
+    return size_t(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin());
+}
+
+} // namespace
+
 double TiltSchedule::angleAt(double t) const
 {
-    if (time_s.empty() || t <= time_s.front()) return angle_rad.empty() ? 0.0 : angle_rad.front();
-    if (t >= time_s.back()) return angle_rad.back();
-    const size_t k = std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin();
+    if (angle_rad.empty()) return 0.0;
+    const size_t k = rampEnd(time_s, t);
+    if (k == 0) return t <= time_s.front() ? angle_rad.front() : angle_rad.back();
     const double u = (t - time_s[k - 1]) / (time_s[k] - time_s[k - 1]);
     return angle_rad[k - 1] + u * (angle_rad[k] - angle_rad[k - 1]);
+}
+
+double TiltSchedule::rateAt(double t) const
+{
+    const size_t k = rampEnd(time_s, t);
+    return k == 0 ? 0.0 : (angle_rad[k] - angle_rad[k - 1]) / (time_s[k] - time_s[k - 1]);
 }
 
 Vec2 gravityInTiltedHold(const Vec2& g0, double angle_rad)

@@ -12,6 +12,9 @@ struct TiltSchedule {
     std::vector<double> time_s, angle_rad; ///< knots, absolute times
     Vec2 pivot = Vec2::Zero();             ///< tilt by walls: about this point
     double angleAt(double t) const;
+    /// The turning rate at t, rad/s: 0 outside the ramps; on a knot, the ramp that starts there
+    /// (as the walls' own schedule, adapters/walls.cpp).
+    double rateAt(double t) const;
 };
 
 /// Gravity in the frame of a hold tilted by angle_rad (counter-clockwise, as the walls turn when
