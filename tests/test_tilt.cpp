@@ -97,7 +97,7 @@ double normalForce(const nlohmann::json& s, const char* wall)
 
 } // namespace
 
-TEST_CASE("a slow tilt by walls and by gravity give the same wall pressures; resumed mid-tilt, the same bits"
+TEST_CASE("a slow tilt by walls and by gravity give the same wall pressures, and resumed mid-tilt the same bits"
           * doctest::test_suite("slow"))
 {
     // Normal forces act across each wall, so they are the same numbers in the container's frame.
