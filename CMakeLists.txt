@@ -92,6 +92,8 @@ add_library(orehold_app STATIC
   app/serve/file_server.cpp
   app/scenario/scenario_build.cpp
   app/scenario/key_table.cpp
+  app/scenario/materials_report.cpp
+  app/scenario/read_materials.cpp
   app/scenario/read_motion.cpp
   app/scenario/scenario_json.cpp
   app/scenario/scenario_pour.cpp
@@ -156,6 +158,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_surface_fit.cpp
     tests/test_sweep.cpp
     tests/test_two_discs.cpp
+    tests/test_materials.cpp
   )
   target_link_libraries(orehold_tests PRIVATE orehold_app doctest::doctest)
   target_compile_definitions(orehold_tests PRIVATE OREHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,6 +19,7 @@ struct Contact {
     double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
     uint32_t feature[2] = {0, 0}; ///< Box2D contact feature of each point (polygons), to carry xi
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
+    uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with c_n
     double theta_r = 0; ///< rolling spring rotation (epsd), rad
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points

@@ -19,6 +19,7 @@ struct ContactPointRow {
     uint32_t feature;  ///< Box2D's feature key of the point (0 for discs): carries the spring
     uint8_t k;         ///< point of the manifold, 0 or 1
     uint8_t count;     ///< points in the manifold, 1 or 2
+    uint16_t pair;     ///< the contact's entry in the law's pair table (pp, or pw for a wall)
     bool sliding;      ///< filled in by the evaluation
     Vec2 normal;       ///< unit, from the first body to the second
     Vec2 point;        ///< m

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "material.h"
+
 namespace oh {
 
 void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m3)
@@ -20,6 +22,7 @@ void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m
     locked.push_back(0);
     contact_count.push_back(0);
     shape.push_back(-1);
+    material.push_back(kDefaultParticleMaterial);
 }
 
 void Particles::addPolygon(const Vec2& centre, const PolygonShape& s, double density_kg_m3, double angle_rad)
@@ -40,6 +43,7 @@ void Particles::appendFrom(const Particles& q, size_t i)
     angle.push_back(q.angle[i]), omega.push_back(q.omega[i]), torque.push_back(q.torque[i]);
     radius.push_back(q.radius[i]), mass.push_back(q.mass[i]), inertia.push_back(q.inertia[i]);
     m_lim.push_back(q.m_lim[i]), locked.push_back(q.locked[i]), contact_count.push_back(q.contact_count[i]);
+    material.push_back(q.material[i]);
     shape.push_back(q.isDisc(i) ? -1 : int32_t(shapes.size()));
     if (!q.isDisc(i)) shapes.push_back(q.shapes[q.shape[i]]);
 }

@@ -26,6 +26,8 @@ struct Particles {
     /// bounding radius (broadphase box, time step) and `angle` turns its vertices.
     std::vector<int32_t> shape;
     std::vector<PolygonShape> shapes;
+    /// Index of the particle's material in the world's list (material.h: 0, the default).
+    std::vector<uint8_t> material;
 
     bool isDisc(size_t i) const { return shape[i] < 0; }
 

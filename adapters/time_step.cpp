@@ -36,15 +36,44 @@ TimeStepLimit criticalTimeStep(const ContactLaw& law, double m, double r, double
     return lim;
 }
 
-TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p)
+namespace {
+
+/// The law with the largest K_n, kappa and zeta_n over the pairs that can occur: each lowers a
+/// mode's limit, so the step it gives is stable for every pair.
+ContactLaw stiffestPairs(const ContactLaw& law, const Particles& p, const std::vector<uint8_t>& wall_materials)
 {
+    const PairTable& t = law.pairs;
+    if (t.n == 0) return law;  // a law made by hand, without the table
+    std::vector<uint8_t> present(size_t(t.n), 0);
+    for (uint8_t m : p.material) present[m] = 1;
+    ContactLaw out = law;
+    out.k_n_pp = out.k_n_pw = out.kappa = out.zeta_n = 0.0;
+    const auto take = [&](const PairLaw& pl, double& k_n) {
+        k_n = std::max(k_n, pl.k_n);
+        out.kappa = std::max(out.kappa, pl.kappa);
+        out.zeta_n = std::max(out.zeta_n, pl.zeta_n);
+    };
+    for (int a = 0; a < t.n; ++a) {
+        if (!present[size_t(a)]) continue;
+        for (int b = 0; b < t.n; ++b)
+            if (present[size_t(b)]) take(t.pp[size_t(t.particlePair(a, b))], out.k_n_pp);
+        for (uint8_t w : wall_materials) take(t.pw[size_t(t.wallPair(a, w))], out.k_n_pw);
+    }
+    return out;
+}
+
+} // namespace
+
+TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p, const std::vector<uint8_t>& wall_materials)
+{
+    const ContactLaw stiffest = stiffestPairs(law, p, wall_materials);
     size_t lightest = 0;
     double iota_min = INFINITY;
     for (size_t i = 0; i < p.size(); ++i) {
         if (p.mass[i] < p.mass[lightest]) lightest = i;
         iota_min = std::min(iota_min, p.inertia[i] / (p.mass[i] * p.radius[i] * p.radius[i]));
     }
-    return criticalTimeStep(law, p.mass[lightest], p.radius[lightest], iota_min);
+    return criticalTimeStep(stiffest, p.mass[lightest], p.radius[lightest], iota_min);
 }
 
 double chooseTimeStep(double requested_s, double safety, const TimeStepLimit& limit)

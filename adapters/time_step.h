@@ -11,6 +11,7 @@
 // A particle in a packing has several contacts, which raises its highest frequency; the safety
 // factor (default 0.2) covers that.
 #include <string>
+#include <vector>
 
 #include "contact_law/contact_law.h"
 #include "particles.h"
@@ -27,8 +28,10 @@ struct TimeStepLimit {
 /// Limits for the lightest particle: mass m_min (kg/m), radius r (m), inertia ratio iota = I/(m r^2).
 TimeStepLimit criticalTimeStep(const ContactLaw& law, double m_min, double r_of_m_min, double iota);
 
-/// Limits for a set of particles: the lightest one, with the smallest inertia ratio among them.
-TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p);
+/// Limits for a set of particles: the lightest one, with the smallest inertia ratio among them,
+/// and the stiffest and most damped pairs among their materials and the walls' (wall_materials).
+TimeStepLimit criticalTimeStep(const ContactLaw& law, const Particles& p,
+                               const std::vector<uint8_t>& wall_materials = {kDefaultWallMaterial});
 
 /// requested_s > 0 is checked against the limit (InputError printing it when above);
 /// requested_s == 0 gives safety * critical.

@@ -4,6 +4,7 @@
 // rigid motion given as a function of time (a ship's roll, sway and heave, with exact rates); it
 // can be removed at a given time (opening a box). Wall velocity enters the contact's relative
 // velocity.
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -33,6 +34,8 @@ struct WallDef {
     std::string name;
     Vec2 p0 = Vec2::Zero(), p1 = Vec2::Zero(); ///< m, reference configuration (t = 0)
     WallMotionDef motion;
+    /// Index of the wall's material in the world's list (material.h: 1, the default wall).
+    uint8_t material = 1;
 };
 
 /// Where a wall is and how it moves at one instant.
@@ -48,6 +51,14 @@ struct WallState {
 };
 
 WallState wallStateAt(const WallDef& wall, double t_s);
+
+/// The material index of each wall.
+inline std::vector<uint8_t> wallMaterials(const std::vector<WallDef>& walls)
+{
+    std::vector<uint8_t> out;
+    for (const WallDef& w : walls) out.push_back(w.material);
+    return out;
+}
 
 /// Four walls named bottom, left, right, top of a box [0, width] x [0, height] (m).
 std::vector<WallDef> boxWalls(double width_m, double height_m, bool with_top);

@@ -27,7 +27,7 @@ void segmentBox(const WallState& w, Vec2& lo, Vec2& hi)
 } // namespace
 
 World::World(const WorldDef& def, Particles particles, std::vector<WallDef> walls)
-    : law_(resolveContactLaw(def.contact, def.material, def.wall_material)),
+    : law_(resolveContactLawWithMaterials(def.contact, materialList(def.material, def.wall_material, def.materials), def.material_pairs)),
       max_overlap_fraction_(def.max_overlap_fraction),
       gravity_(def.gravity_m_s2),
       p_(std::move(particles)),
@@ -46,7 +46,11 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     for (size_t i = 0; i < p_.size(); ++i)
         if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
             throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
-    limit_ = criticalTimeStep(law_, p_);
+    checkMaterials(p_);
+    for (const WallDef& w : walls_)
+        if (w.material >= law_.pairs.n)
+            throw InputError(fmt::format("container: wall '{}' has material {} (allowed: 0 to {})", w.name, w.material, law_.pairs.n - 1));
+    limit_ = criticalTimeStep(law_, p_, wallMaterials(walls_));
     dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
     setRotationLimits(0);
     wall_proxy_.assign(walls_.size(), -1);
@@ -57,9 +61,17 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     rotationCap();
 }
 
+void World::checkMaterials(const Particles& p) const
+{
+    for (size_t i = 0; i < p.size(); ++i)
+        if (p.material[i] >= law_.pairs.n || p.material[i] == kDefaultWallMaterial)
+            throw InputError(fmt::format("particles: particle {} has material {} (allowed: 0 or 2 to {})", i, p.material[i],
+                                         law_.pairs.n - 1));
+}
+
 void World::checkTimeStep()
 {
-    limit_ = criticalTimeStep(law_, p_);
+    limit_ = criticalTimeStep(law_, p_, wallMaterials(walls_));
     if (dt_ > limit_.critical_s)
         throw InputError(fmt::format("time step {:.4g} s is unstable for the particles now in the "
                                      "world: the critical step is {:.4g} s", dt_, limit_.critical_s));
@@ -107,13 +119,14 @@ void forEachArray(Particles& p, const Particles& q, F&& f)
     f(p.pos, q.pos), f(p.vel, q.vel), f(p.force, q.force), f(p.angle, q.angle);
     f(p.omega, q.omega), f(p.torque, q.torque), f(p.radius, q.radius), f(p.mass, q.mass);
     f(p.inertia, q.inertia), f(p.m_lim, q.m_lim), f(p.locked, q.locked);
-    f(p.contact_count, q.contact_count), f(p.shape, q.shape);
+    f(p.contact_count, q.contact_count), f(p.shape, q.shape), f(p.material, q.material);
 }
 
 } // namespace
 
 void World::addParticles(const Particles& more)
 {
+    checkMaterials(more);
     const size_t first = p_.size();
     const int32_t shape_offset = int32_t(p_.shapes.size());
     forEachArray(p_, more, [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); });
@@ -159,6 +172,7 @@ void World::restore(double time_s, int64_t step, Particles particles,
 {
     time_s_ = time_s;
     step_ = step;
+    checkMaterials(particles);
     p_ = std::move(particles);
     for (size_t w = 0; w < walls_.size(); ++w) wall_state_[w] = wallStateAt(walls_[w], time_s_);
     checkTimeStep();
@@ -168,9 +182,11 @@ void World::restore(double time_s, int64_t step, Particles particles,
 void World::initContact(Contact& c, bool wall) const
 {
     const double m_eff = reducedMass(p_.mass[c.i], wall ? INFINITY : p_.mass[c.j]);
-    const double k_n = wall ? law_.k_n_pw : law_.k_n_pp;
-    c.c_n = dashpotCoefficient(law_.zeta_n, m_eff, k_n);
-    c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, law_.kappa * k_n);
+    const PairTable& t = law_.pairs;
+    c.pair = uint16_t(wall ? t.wallPair(p_.material[c.i], walls_[c.j].material) : t.particlePair(p_.material[c.i], p_.material[c.j]));
+    const PairLaw& pl = wall ? t.pw[c.pair] : t.pp[c.pair];
+    c.c_n = dashpotCoefficient(pl.zeta_n, m_eff, pl.k_n);
+    c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, pl.kappa * pl.k_n);
 }
 
 void World::step()
@@ -277,7 +293,8 @@ void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) 
         "material is too soft for the load, or a wall is driven into the packing too fast.",
         step_, time_s_, i, p_.pos[i].x(), p_.pos[i].y(), with, overlap * 1e3,
         100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s,
-        other >= 0 ? law_.k_n_pp : law_.k_n_pw));
+        other >= 0 ? law_.pairs.pp[law_.pairs.particlePair(p_.material[i], p_.material[other])].k_n
+                   : law_.pairs.pw[law_.pairs.wallPair(p_.material[i], walls_[wall].material)].k_n));
 }
 
 void World::rotationCap()

@@ -38,6 +38,10 @@ struct WorldDef {
     double skin_fraction = 0.25;
     MaterialDef material;
     WallMaterialDef wall_material;
+    /// Named materials after the two defaults (materialList) and the pairs given explicitly;
+    /// Particles::material and WallDef::material index that list.
+    std::vector<NamedMaterial> materials;
+    std::vector<MaterialPairDef> material_pairs;
     ContactLawDef contact;
 };
 
@@ -155,6 +159,8 @@ private:
     void initContact(Contact& c, bool wall) const;
     void setRotationLimits(size_t first);
     void checkTimeStep();
+    /// Refuses particles whose material is not in the law's list (or is the default wall's).
+    void checkMaterials(const Particles& p) const;
     /// Rebuilds the tree and pair lists from scratch, then lays the saved springs back on.
     void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history);
     /// Stops the run: particle i overlaps particle `other` (or wall `wall` when other < 0).

@@ -32,6 +32,7 @@ inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, 
     row.feature = feature;
     row.k = uint8_t(k);
     row.count = uint8_t(count);
+    row.pair = c.pair;
     row.normal = normal;
     row.point = point;
     const Vec2 v_first = wall ? wall->velocityAt(point) : Vec2(p.vel[first] + crossZ(p.omega[first], point - p.pos[first]));
@@ -150,18 +151,13 @@ void World::blowUp(BlowUp& out, const Contact& c, int first, int second, double 
 
 void World::evaluateContactPoints(ContactPointRow* rows, size_t count) const
 {
-    // The law's constants per kind of point: [wall][two-point manifold].
-    PointParams params[2][2];
-    for (int wall = 0; wall < 2; ++wall)
-        for (int two = 0; two < 2; ++two) {
-            const double k_n = (two ? 0.5 : 1.0) * (wall ? law_.k_n_pw : law_.k_n_pp);
-            params[wall][two] = PointParams{k_n, 0.0, law_.friction, {law_.kappa * k_n, 0.0, wall ? law_.mu_pw : law_.mu_pp, law_.reset}};
-        }
+    // The pair's constants by the row's entry in the pair table: [particle pair, wall pair].
+    const PairLaw* const table[2] = {law_.pairs.pp.data(), law_.pairs.pw.data()};
     for (size_t q = 0; q < count; ++q) {
         ContactPointRow& r = rows[q];
-        PointParams p = params[r.first < 0][r.count > 1];
-        p.c_n = r.c_n;
-        p.tangential.c_t = r.c_t;
+        const PairLaw& pl = table[r.first < 0][r.pair];
+        const double k_n = (r.count > 1 ? 0.5 : 1.0) * pl.k_n;
+        const PointParams p{k_n, r.c_n, law_.friction, {pl.kappa * k_n, r.c_t, pl.mu, law_.reset}};
         const PointForce f = evaluatePoint(p, r.motion, dt_, r.xi);
         r.f_n = f.f_n;
         r.f_t = f.f_t;
@@ -229,7 +225,8 @@ double World::rollingResistance(Contact& c, int i, int j, double wall_omega) con
     const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
     const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
     const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
-    const RollingContactParams rp = rollingContactParams(law_.rolling, wall ? law_.k_n_pw : law_.k_n_pp, law_.mu_r,
+    const PairLaw& pl = wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair];
+    const RollingContactParams rp = rollingContactParams(law_.rolling, pl.k_n, pl.mu_r,
                                                          law_.eta_r, law_.f_r, r_r, i_r, c.f_n);
     // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
     const double omega_first = wall ? wall_omega : p_.omega[i];

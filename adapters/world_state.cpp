@@ -11,7 +11,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-2";
+constexpr char kMagic[16] = "orehold-state-3";
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -92,7 +92,7 @@ void writeWorldState(std::ostream& out, const World& w)
     putArray(out, p.pos), putArray(out, p.vel), putArray(out, p.force), putArray(out, p.angle);
     putArray(out, p.omega), putArray(out, p.torque), putArray(out, p.radius), putArray(out, p.mass);
     putArray(out, p.inertia), putArray(out, p.m_lim), putArray(out, p.locked), putArray(out, p.contact_count);
-    putArray(out, p.shape), putArray(out, p.shapes);
+    putArray(out, p.shape), putArray(out, p.shapes), putArray(out, p.material);
     putArray(out, w.contacts().particle);
     putArray(out, w.contacts().wall);
 }
@@ -117,6 +117,7 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.contact_count, n, "contact_count");
     r.getArray(p.shape, n, "shape");
     r.getArray(p.shapes, UINT64_MAX, "shapes");
+    r.getArray(p.material, n, "material");
     checkParticles(p, source);
     std::vector<Contact> pc, wc;
     r.getArray(pc, UINT64_MAX, "particle contacts");

@@ -12,6 +12,7 @@
 #include "errors.h"
 #include "run/derived.h"
 #include "run/runner.h"
+#include "scenario/materials_report.h"
 #include "scenario/scenario.h"
 #include "serve/file_server.h"
 
@@ -81,11 +82,13 @@ int checkCommand(const std::string& file, const std::vector<std::string>& sets)
     const nlohmann::json d = derivedJson(sc, w);
     fmt::print("{}: ok\n", file);
     fmt::print("  {}\n", sc.title);
-    for (const auto& [k, v] : d.items()) fmt::print("  {:<32} {}\n", k, v.dump());
+    for (const auto& [k, v] : d.items())
+        if (k != "material_pairs") fmt::print("  {:<32} {}\n", k, v.dump());  // a table, below
     // The plates' angles are the rule's, on the side of the fill lattice's centre.
     Vec2 centre = Vec2::Zero();
     for (const Vec2& x : all.pos) centre += x / double(all.size());
     fmt::print("{}", plateTable(containerWalls(sc), centre));
+    fmt::print("{}", pairTableText(sc, w.law()));
     for (const ExpectDef& e : sc.expect) fmt::print("  expect {} in [{:.6g}, {:.6g}]\n", e.key, e.min, e.max);
     return 0;
 }

@@ -57,6 +57,24 @@ const BadCase kBad[] = {
     {"[output]\ncolor_by = \"temperature\"\n", "output.color_by: unknown value \"temperature\""},
     {"title = \"x\"\n[contact\n", ":2: TOML syntax error"},
     {"gravity = \"9.81 m/s\"\n", "gravity: unknown unit 'm/s' (allowed: m/s2, g (9.80665 m/s2))"},
+    // Materials: names, their keys' ranges, families and walls (scenarios/README.md, "Materials").
+    {"[particles]\nmaterial = \"granite\"\n", ":2: particles.material: unknown material \"granite\" (allowed: default)"},
+    {"[materials.ore]\n[particles]\nmaterial = \"default_wall\"\n", "particles.material: unknown material \"default_wall\" (allowed: default, ore)"},
+    {"[materials.ore]\nyoungs_modulus = \"0 Pa\"\n", ":2: materials.ore.youngs_modulus: \"0 Pa\" is out of range (allowed: 1 Pa to 10000 GPa)"},
+    {"[materials.ore]\nfriction = \"95 deg\"\n", "materials.ore.friction: \"95 deg\" is out of range (allowed: [0, 90) deg)"},
+    {"[materials.ore]\nrestitution = 0.5\n", ":2: materials.ore.restitution: valid only with damping = \"restitution\""},
+    {"[materials.default]\ndensity = \"1 t/m3\"\n", "materials.default: is the name of a default material"},
+    {"[materials.ore]\n[[particles.family]]\nmaterial = \"ore\"\nfraction = 0.5\n",
+     ":4: particles.family[0].fraction: the families' fractions sum to 0.5 (allowed: 1)"},
+    {"[[particles.family]]\nfraction = 1.0\n", "particles.family[0].material: required"},
+    {"[materials.ore]\n[particles]\nmaterial = \"ore\"\n[[particles.family]]\nmaterial = \"ore\"\nfraction = 1.0\n",
+     "particles.material: valid only with no [[particles.family]]"},
+    {"[materials.steel]\n[container.wall_materials]\nfront = \"steel\"\n",
+     ":3: container.wall_materials.front: no wall named \"front\" in the container (allowed: bottom, left, right)"},
+    {"[container]\nwall_material = \"steel\"\n", ":2: container.wall_material: unknown material \"steel\" (allowed: default, default_wall)"},
+    {"[[material_pairs]]\nmaterials = [\"default\"]\n", ":2: material_pairs[0].materials: 1 names (allowed: two"},
+    {"[[material_pairs]]\nmaterials = [\"default\", \"default_wall\"]\nfriction = \"20 deg\"\n[[material_pairs]]\nmaterials = [\"default_wall\", \"default\"]\n",
+     "material_pairs[1].materials: the pair \"default_wall\", \"default\" is given twice"},
     // The first real problem: a typo is named even when a key it left at its default then fails.
     {"[particles]\nradius_min = \"6 mm\"\nradius_mx = \"8 mm\"\n",
      ":3: particles.radius_mx: unknown key (did you mean radius_max?); because of it particles.radius_max kept its default, "
@@ -221,7 +239,7 @@ TEST_CASE("the shipped scenario files load")
                           "/scenarios/hold/pour_and_trim.toml", "/scenarios/motion/slow_roll.toml",
                           "/scenarios/motion/static_tilt.toml", "/scenarios/motion/design_roll.toml",
                           "/scenarios/motion/design_roll_inertial.toml", "/scenarios/shift/tilting_box.toml",
-                          "/scenarios/shift/tilting_box_low_friction.toml"}) {
+                          "/scenarios/shift/tilting_box_low_friction.toml", "/scenarios/hold/coated_hopper.toml"}) {
         INFO(f);
         CHECK_NOTHROW(loadScenario(std::string(OREHOLD_SOURCE_DIR) + f, {}));
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_law/mixing.h"
 #include "contact_law/normal.h"
 #include "contact_law/rolling.h"
 #include "contact_law/tangential.h"
@@ -52,6 +53,9 @@ struct ContactLaw {
     double mu_pp = 0, mu_pw = 0;
     RollingModel rolling = RollingModel::none;
     double alpha = 0, mu_r = 0, eta_r = 0, f_r = 0;
+    /// Per pair of materials; k_n_pp, k_n_pw, kappa, mu_pp, mu_pw, zeta_n and mu_r above are
+    /// those of the default materials' pairs (0, 0) and (0, 1).
+    PairTable pairs;
 };
 
 /// One numeric key of [contact], declared once: the scenario reader, the validation of
@@ -90,5 +94,9 @@ const std::vector<std::string>& rollingModelNames();
 /// derives stiffnesses from the materials.
 ContactLaw resolveContactLaw(const ContactLawDef& def, const MaterialDef& particle,
                              const WallMaterialDef& wall);
+/// The same for a list of materials (materialList: the defaults first) and the pairs given
+/// explicitly: every pair's numbers by the mixing rules of contact_law/mixing.h.
+ContactLaw resolveContactLawWithMaterials(const ContactLawDef& def, const std::vector<NamedMaterial>& materials,
+                                          const std::vector<MaterialPairDef>& pairs);
 
 } // namespace oh

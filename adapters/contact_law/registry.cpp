@@ -125,44 +125,97 @@ double frictionCoefficient(double deg) { return std::tan(deg * M_PI / 180.0); }
 
 } // namespace
 
+namespace {
+
+/// Entry `given` of the explicit pairs for materials a and b (either order), or null.
+const MaterialPairDef* givenPair(const std::vector<MaterialPairDef>& pairs, int a, int b)
+{
+    for (const MaterialPairDef& p : pairs)
+        if ((p.a == a && p.b == b) || (p.a == b && p.b == a)) return &p;
+    return nullptr;
+}
+
+/// One pair's numbers: stiffness from both materials, the rest given for the pair or mixed.
+PairLaw mixPair(const ContactLawDef& def, const ContactLaw& law, const NamedMaterial& a, const NamedMaterial& b,
+                bool wall, const MaterialPairDef* given)
+{
+    const MaterialDef &ma = a.def, &mb = b.def;
+    const auto pick = [&](std::optional<double> MaterialPairDef::*pair, std::optional<double> NamedMaterial::*mat, double fallback) {
+        return given && given->*pair ? *(given->*pair) : smallerOf(a.*mat, b.*mat, fallback);
+    };
+    PairLaw out;
+    out.k_n = law.normal == NormalModel::hooke
+                  ? *def.normal_stiffness_n_m
+                  : hertzLineStiffness(effectiveModulus(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio));
+    out.kappa = def.stiffness_ratio ? *def.stiffness_ratio
+                                    : mindlinRatio(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
+    out.mu = frictionCoefficient(pick(&MaterialPairDef::friction_deg, &NamedMaterial::friction_deg,
+                                      wall ? def.friction_wall_deg : def.friction_particle_deg));
+    if (def.damping == "ratio") out.zeta_n = def.damping_ratio;
+    else if (def.damping == "restitution")
+        out.zeta_n = dampingRatioForRestitution(pick(&MaterialPairDef::restitution, &NamedMaterial::restitution, def.restitution));
+    out.mu_r = pick(&MaterialPairDef::rolling_friction, &NamedMaterial::rolling_friction, def.rolling_friction);
+    return out;
+}
+
+} // namespace
+
 ContactLaw resolveContactLaw(const ContactLawDef& def, const MaterialDef& particle,
                              const WallMaterialDef& wall)
 {
+    return resolveContactLawWithMaterials(def, materialList(particle, wall, {}), {});
+}
+
+ContactLaw resolveContactLawWithMaterials(const ContactLawDef& def, const std::vector<NamedMaterial>& materials,
+                                          const std::vector<MaterialPairDef>& pairs)
+{
     validate(def);
+    if (materials.size() < 2 || materials.size() > size_t(kMaxMaterials))
+        throw InputError(fmt::format("materials: {} in all (allowed: the two defaults and up to {} named)", materials.size(),
+                                     kMaxMaterials - 2));
     ContactLaw law;
     law.normal = lookup(kNormal, "normal", def.normal);
     if (law.normal == NormalModel::hooke) {
         if (!def.normal_stiffness_n_m)
             throw InputError("contact.normal_stiffness: required with normal = \"hooke\" (allowed: > 0 Pa, i.e. N/m per metre)");
-        law.k_n_pp = law.k_n_pw = *def.normal_stiffness_n_m;
     } else {
-        requireRange("material.youngs_modulus", particle.youngs_modulus_pa, 1e-300, INFINITY, "> 0 Pa");
-        requireRange("material.poisson_ratio", particle.poisson_ratio, -1.0, 0.4999999, "(-1, 0.5)");
-        const double e = particle.youngs_modulus_pa, nu = particle.poisson_ratio;
-        law.k_n_pp = hertzLineStiffness(effectiveModulus(e, nu, e, nu));
-        law.k_n_pw = hertzLineStiffness(
-            effectiveModulus(e, nu, wall.youngs_modulus_pa, wall.poisson_ratio));
+        for (size_t m = 0; m < materials.size(); ++m) {
+            if (m == kDefaultWallMaterial) continue;  // walls may be rigid; particles not
+            const std::string key = m == kDefaultParticleMaterial ? "material" : "materials." + materials[m].name;
+            requireRange((key + ".youngs_modulus").c_str(), materials[m].def.youngs_modulus_pa, 1e-300, INFINITY, "> 0 Pa");
+            requireRange((key + ".poisson_ratio").c_str(), materials[m].def.poisson_ratio, -1.0, 0.4999999, "(-1, 0.5)");
+        }
     }
-
-    if (def.damping == "ratio") law.zeta_n = def.damping_ratio;
-    else if (def.damping == "restitution") law.zeta_n = dampingRatioForRestitution(def.restitution);
-    else if (def.damping == "none") law.zeta_n = 0.0;
-    else unknown("damping", def.damping, dampingModelNames());
+    if (def.damping != "ratio" && def.damping != "restitution" && def.damping != "none")
+        unknown("damping", def.damping, dampingModelNames());
     law.zeta_t = def.damping == "none" ? 0.0 : def.tangential_damping_ratio;
 
     if (def.tangential == "none") law.friction = false;
     else if (def.tangential != "linear_history") unknown("tangential", def.tangential, tangentialModelNames());
-    const double nu = particle.poisson_ratio;
-    law.kappa = def.stiffness_ratio ? *def.stiffness_ratio : 2.0 * (1.0 - nu) / (2.0 - nu);
     law.reset = lookup(kSlip, "slip_reset", def.slip_reset);
-    law.mu_pp = frictionCoefficient(def.friction_particle_deg);
-    law.mu_pw = frictionCoefficient(def.friction_wall_deg);
-
     law.rolling = lookup(kRolling, "rolling", def.rolling);
     law.alpha = def.rolling_limit_mgr;
-    law.mu_r = def.rolling_friction;
     law.eta_r = def.rolling_damping_ratio;
     law.f_r = def.rolling_limit_damping;
+
+    const int n = int(materials.size());
+    PairTable& t = law.pairs;
+    t.n = n;
+    t.pp.resize(size_t(n * n));
+    t.pw.resize(size_t(n * n));
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            const MaterialPairDef* given = givenPair(pairs, a, b);
+            t.pp[size_t(t.particlePair(a, b))] = mixPair(def, law, materials[size_t(a)], materials[size_t(b)], false, given);
+            t.pw[size_t(t.wallPair(a, b))] = mixPair(def, law, materials[size_t(a)], materials[size_t(b)], true, given);
+        }
+    const PairLaw& pp = t.pp[size_t(t.particlePair(kDefaultParticleMaterial, kDefaultParticleMaterial))];
+    const PairLaw& pw = t.pw[size_t(t.wallPair(kDefaultParticleMaterial, kDefaultWallMaterial))];
+    law.k_n_pp = pp.k_n, law.k_n_pw = pw.k_n;
+    law.kappa = pp.kappa;
+    law.mu_pp = pp.mu, law.mu_pw = pw.mu;
+    law.zeta_n = pp.zeta_n;
+    law.mu_r = pp.mu_r;
     return law;
 }
 

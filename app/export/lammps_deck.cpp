@@ -109,6 +109,10 @@ RollingMap rollingMap(const ScenarioDef& sc, const ContactLaw& law, const std::s
 
 void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::string>& notes)
 {
+    // One pair style for all: the deck writes the default materials' pairs.
+    if (!sc.world.materials.empty())
+        throw InputError(fmt::format("{}: materials: the deck writes one particle and one wall material; not exported "
+                                     "(allowed: no [materials], i.e. [material] alone)", sc.file));
     for (size_t i = 0; i < w.particles().size(); ++i)
         if (!w.particles().isDisc(i))
             throw InputError(fmt::format("{}: particles.shape = \"polygon\": LAMMPS's atom_style sphere holds discs only; "

@@ -5,6 +5,7 @@
 
 #include "contact_law/damping.h"
 #include "contact_law/restitution.h"
+#include "scenario/materials_report.h"
 #include "scenario/read_motion.h"
 
 namespace oh {
@@ -158,6 +159,7 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
         {"estimated_wall_time_at_most_s", steps_max * n_total / kEstimatedParticleStepsPerS},
     };
     if (s.motion.active) out["motion"] = motionScales(s.motion);
+    if (!s.world.materials.empty()) out["material_pairs"] = pairTableJson(s, law);
     return out;
 }
 

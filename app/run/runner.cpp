@@ -41,8 +41,8 @@ std::vector<std::string> seriesColumns(const World& w, bool motion, bool shift)
 std::unique_ptr<World> pourWorld(const ScenarioDef& sc, PourState& pour)
 {
     WorldDef def = sc.world;
-    const ContactLaw law = resolveContactLaw(def.contact, def.material, def.wall_material);
-    def.time_step_s = chooseTimeStep(def.time_step_s, def.time_step_safety, criticalTimeStep(law, pourSizeSample(sc)));
+    def.time_step_s = chooseTimeStep(def.time_step_s, def.time_step_safety,
+                                     criticalTimeStep(scenarioLaw(sc), pourSizeSample(sc), wallMaterials(containerWalls(sc))));
     std::vector<WallState> walls;
     for (const WallDef& w : containerWalls(sc)) walls.push_back(wallStateAt(w, 0.0));
     pour = startPour(sc, 0.0);

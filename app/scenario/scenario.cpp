@@ -9,6 +9,7 @@
 
 #include "contact_law/contact_law.h"
 #include "errors.h"
+#include "scenario/read_materials.h"
 #include "scenario/read_motion.h"
 #include "scenario/toml_reader.h"
 #include "time_step.h"
@@ -108,8 +109,8 @@ Dim contactDim(const ContactParameter& p, double& per_unit)
     return std::string(p.unit) == "deg" ? Dim::angle : Dim::pressure;
 }
 
-/// Does the chosen sub-model read this key? If not, the reader says which choice it belongs to
-/// (`valid only with rolling = "constant_torque" or "epsd"`) should the file give it.
+} // namespace
+
 bool usedHere(Section& s, const ContactParameter& p, const ContactLawDef& c)
 {
     const std::string used_by = p.used_by;  // "slot = name, name"
@@ -131,6 +132,8 @@ bool usedHere(Section& s, const ContactParameter& p, const ContactLawDef& c)
     return true;
 }
 
+namespace {
+
 void readContact(Section s, ContactLawDef& c)
 {
     for (const ContactChoice& ch : contactChoices()) c.*ch.value = s.choice(ch.key, c.*ch.value, ch.names());
@@ -148,20 +151,10 @@ void readContact(Section s, ContactLawDef& c)
     s.finish();
 }
 
-void readParticles(Section s, ScenarioDef& sc)
+} // namespace
+
+void readSizes(Section& s, SizeDistributionDef& d)
 {
-    ShapeDef& sh = sc.shapes;
-    sh.shape = s.choice("shape", sh.shape, {"disc", "polygon"});
-    if (sh.shape == "polygon") {
-        sh.polygon = s.choice("polygon", sh.polygon, {"regular", "irregular"});
-        sh.sides = int(s.integer("sides", sh.sides, 3, 8));
-        sh.elongation = s.number("elongation", sh.elongation, 1.0, 4.0, "[1, 4]");
-        sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
-        sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
-    } else {
-        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
-    }
-    SizeDistributionDef& d = sc.sizes;
     if (s.has("radii")) {
         d.radii_m = s.quantities("radii", Dim::length, 1e-9, 10, "> 0 mm");
         d.fractions = s.numbers("fractions", 0, 1, "[0, 1]");
@@ -178,6 +171,24 @@ void readParticles(Section s, ScenarioDef& sc)
         if (d.r_max_m < d.r_min_m) s.fail("radius_max", "is smaller than radius_min");
         d.classes = int(s.integer("classes", d.classes, 1, 1000));
     }
+}
+
+namespace {
+
+void readParticles(Section s, ScenarioDef& sc)
+{
+    ShapeDef& sh = sc.shapes;
+    sh.shape = s.choice("shape", sh.shape, {"disc", "polygon"});
+    if (sh.shape == "polygon") {
+        sh.polygon = s.choice("polygon", sh.polygon, {"regular", "irregular"});
+        sh.sides = int(s.integer("sides", sh.sides, 3, 8));
+        sh.elongation = s.number("elongation", sh.elongation, 1.0, 4.0, "[1, 4]");
+        sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
+        sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
+    } else {
+        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
+    }
+    readSizes(s, sc.sizes);
     FillDef& f = sc.fill;
     f.method = s.choice("fill", f.method, {"lattice", "layers", "pour"});
     if (f.method == "pour") {
@@ -197,6 +208,7 @@ void readParticles(Section s, ScenarioDef& sc)
         if (s.has("fill_region") && s.has("fill_top")) s.fail("fill_top", "give fill_top or fill_region, not both");
     }
     f.packing_fraction = s.number("packing_fraction", f.packing_fraction, 0.1, 0.907, "[0.1, 0.907]");
+    readFamilies(s, sc);
     s.finish();
 }
 
@@ -244,7 +256,7 @@ void readHold(Section& s, ContainerDef& c)
     c.outline = holdOutline(d);
 }
 
-void readContainer(Section s, ContainerDef& c)
+void readContainer(Section s, ContainerDef& c, const std::vector<NamedMaterial>& materials)
 {
     c.type = s.choice("type", c.type, {"box", "segments", "hold"});
     if (c.type == "box") {
@@ -275,6 +287,11 @@ void readContainer(Section s, ContainerDef& c)
         if (c.segments.empty()) s.fail("walls", "type = \"segments\" needs at least one [[container.walls]]");
     }
     c.sink_below_m = s.quantity("sink_below", Dim::length, c.sink_below_m, -1e3, 1e3, "-1000 m to 1000 m");
+    std::vector<std::string> walls;
+    if (c.type == "box") walls = {"bottom", "left", "right"};
+    if (c.type == "box" && c.top) walls.push_back("top");
+    for (const WallDef& w : c.segments) walls.push_back(w.name);
+    readWallMaterials(s, c, walls, materials);
     s.finish();
 }
 
@@ -423,7 +440,9 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     Section material = top.section("material"), contact = top.section("contact"), particles = top.section("particles"),
             container = top.section("container"), procedure = top.section("procedure"), sensors = top.section("sensors"),
             output = top.section("output"), time_step = top.section("time_step"), rules = top.section("rules"),
-            pour = top.section("pour"), motion = top.section("motion"), shift = top.section("shift");
+            pour = top.section("pour"), motion = top.section("motion"), shift = top.section("shift"),
+            materials = top.section("materials");
+    std::vector<Section> material_pairs = top.sections("material_pairs");
     const bool has_motion = top.has("motion");
     std::vector<Section> expect = top.sections("expect");
     // Unknown top-level keys first: a misspelt base or section makes the keys it should have
@@ -431,8 +450,9 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     top.finish();
     readMaterial(material, sc.world.material, sc.world.wall_material);
     readContact(contact, sc.world.contact);
+    readMaterials(materials, std::move(material_pairs), sc);
     readParticles(particles, sc);
-    readContainer(container, sc.container);
+    readContainer(container, sc.container, scenarioMaterials(sc));
     readPour(pour, sc);
     readProcedure(procedure, sc.procedure, sc);
     readSensors(sensors, sc.sensors);
@@ -450,10 +470,10 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     sc.expect = readExpectations(std::move(expect), wall_names);
     // Cross-checks that need several sections: the law (its own messages) and the fill.
     try {
-        const ContactLaw law = resolveContactLaw(sc.world.contact, sc.world.material, sc.world.wall_material);
+        const ContactLaw law = scenarioLaw(sc);
         const Particles p = sc.fill.method == "pour" ? pourSizeSample(sc) : scenarioParticles(sc);
         // The same check the World makes, here so that the message can name the file.
-        chooseTimeStep(sc.world.time_step_s, sc.world.time_step_safety, criticalTimeStep(law, p));
+        chooseTimeStep(sc.world.time_step_s, sc.world.time_step_safety, criticalTimeStep(law, p, wallMaterials(containerWalls(sc))));
     } catch (const InputError& e) {
         throw InputError(fmt::format("{}: {}", path, e.what()));
     }

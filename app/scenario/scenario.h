@@ -3,6 +3,7 @@
 // reads and validates it; buildWorld() turns it into a World. The procedure (fill, settle, events,
 // measure) is carried out by the runner (app/run/).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ struct ContainerDef {
     std::vector<Vec2> outline;     ///< type = hold: the section's outline (closed by its top)
     /// Particles whose centre falls below this height are taken out (discharge); -inf: never.
     double sink_below_m = -INFINITY;
+    uint8_t wall_material = kDefaultWallMaterial;  ///< wall_material: every wall's, unless ...
+    std::map<std::string, uint8_t> wall_materials; ///< ... [container.wall_materials] names the wall
+};
+
+/// [[particles.family]]: a share of the particle count with its own material and radii.
+struct FamilyDef {
+    uint8_t material = kDefaultParticleMaterial;
+    double fraction = 1.0;          ///< of the particle count
+    SizeDistributionDef sizes;      ///< the family's radii (default: those of [particles])
 };
 
 struct FillDef {
@@ -107,7 +117,8 @@ struct ScenarioDef {
     std::string title;
     uint64_t seed = 1;
     WorldDef world;
-    SizeDistributionDef sizes;
+    SizeDistributionDef sizes;      ///< with families: their mixture, which the lattice draws from
+    std::vector<FamilyDef> families;///< empty: every particle of the default material
     ShapeDef shapes;
     FillDef fill;
     PourDef pour;                   ///< fill.method = pour
@@ -143,6 +154,11 @@ void readPour(Section s, ScenarioDef& sc);
 double meanSquaredRadius(const SizeDistributionDef& d);
 /// The particle count the scenario asks for (from count or fill_height; a pour's expected count).
 int scenarioParticleCount(const ScenarioDef& s);
+
+/// The world's materials: the two defaults, then [materials.NAME] (material.h).
+std::vector<NamedMaterial> scenarioMaterials(const ScenarioDef& s);
+/// The contact law with every pair of the scenario's materials.
+ContactLaw scenarioLaw(const ScenarioDef& s);
 
 /// The scenario with every default filled in, for summary.json.
 nlohmann::json scenarioJson(const ScenarioDef& s);

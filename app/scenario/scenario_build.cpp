@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "errors.h"
+#include "scenario/read_materials.h"
 #include "scenario/scenario.h"
 
 namespace oh {
@@ -159,9 +160,23 @@ int scenarioParticleCount(const ScenarioDef& s)
     return std::max(1, int(std::lround(s.fill.packing_fraction * area / (M_PI * meanSquaredRadius(s.sizes)))));
 }
 
+namespace {
+
+/// Each wall's material: its entry of [container.wall_materials], else container.wall_material.
+std::vector<WallDef> withMaterials(std::vector<WallDef> walls, const ContainerDef& c)
+{
+    for (WallDef& w : walls) {
+        const auto it = c.wall_materials.find(w.name);
+        w.material = it != c.wall_materials.end() ? it->second : c.wall_material;
+    }
+    return walls;
+}
+
+} // namespace
+
 std::vector<WallDef> containerWalls(const ScenarioDef& s)
 {
-    if (s.container.type != "box") return s.container.segments;
+    if (s.container.type != "box") return withMaterials(s.container.segments, s.container);
     // Side walls reach the top of the fill lattice, so that a loose lattice taller than the box
     // stays contained while it settles; above the settled surface they carry nothing.
     const double w = s.container.width_m, h = s.container.height_m;
@@ -170,7 +185,7 @@ std::vector<WallDef> containerWalls(const ScenarioDef& s)
                                   {"left", Vec2(0, 0), Vec2(0, side), {}},
                                   {"right", Vec2(w, 0), Vec2(w, side), {}}};
     if (s.container.top) walls.push_back({"top", Vec2(0, h), Vec2(w, h), {}});
-    return walls;
+    return withMaterials(walls, s.container);
 }
 
 Vec2 containerBottomCentre(const ScenarioDef& s)
@@ -211,20 +226,25 @@ Particles scenarioParticles(const ScenarioDef& s)
         sites = Particles();
     }
     const std::vector<WallDef> walls = containerWalls(s);
+    const std::vector<NamedMaterial> materials = scenarioMaterials(s);
+    Rng family_rng(s.seed ^ 0xfa3117ull);  // its own stream: the radii and places stay the mixture's
     Particles p;
     for (size_t i = 0; i < sites.size() && p.size() < size_t(n); ++i) {
         if (!enclosed(walls, sites.pos[i], sites.radius[i])) continue;
         if (!s.fill.region.empty() && !insidePolygon(s.fill.region, sites.pos[i], sites.radius[i])) continue;
         const double r_equiv = sites.radius[i] / bound;
+        const uint8_t material = s.families.empty() ? kDefaultParticleMaterial : drawFamily(s.families, r_equiv, family_rng).material;
+        const double density = materials[material].def.density_kg_m3;
         const PolygonShape* unit = shapes.empty() ? nullptr : &shapes[p.size()];
         if (!unit || unit->count == 0) {
-            p.addDisc(sites.pos[i], r_equiv, f.density_kg_m3);
-            continue;
+            p.addDisc(sites.pos[i], r_equiv, density);
+        } else {
+            PolygonShape shape = *unit;
+            for (int k = 0; k < shape.count; ++k) shape.v[k] *= r_equiv;
+            shape.bounding_radius *= r_equiv;
+            p.addPolygon(sites.pos[i], shape, density);
         }
-        PolygonShape shape = *unit;
-        for (int k = 0; k < shape.count; ++k) shape.v[k] *= r_equiv;
-        shape.bounding_radius *= r_equiv;
-        p.addPolygon(sites.pos[i], shape, f.density_kg_m3);
+        p.material.back() = material;
     }
     if (p.size() == 0 && s.container.type != "box")
         throw InputError(fmt::format("container.{}: the walls enclose no room for particles in the fill region (each "

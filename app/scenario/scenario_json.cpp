@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "contact_law/contact_law.h"
+#include "scenario/materials_report.h"
 #include "scenario/read_motion.h"
 
 namespace oh {
@@ -100,6 +101,7 @@ nlohmann::json scenarioJson(const ScenarioDef& s)
         {"motion", motionJson(s.motion)},
         {"time_step", {{"safety", s.world.time_step_safety}, {"value_s", s.world.time_step_s},
                        {"max_overlap", s.world.max_overlap_fraction}}},
+        {"materials", materialsJson(s)},
     };
 }
 

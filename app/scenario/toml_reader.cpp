@@ -281,6 +281,15 @@ std::vector<Section> Section::sections(const char* key)
     return out;
 }
 
+std::vector<std::string> Section::keys()
+{
+    std::vector<std::string> out;
+    if (!table_) return out;
+    for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+    asked_.insert(out.begin(), out.end());
+    return out;
+}
+
 void Section::onlyWhen(const char* key, const std::string& when) { only_when_[key] = when; }
 
 std::pair<std::string, std::string> Section::firstUnknown(bool near_absent_only) const

@@ -52,6 +52,9 @@ public:
     Section section(const char* key);
     /// An array of tables ([[procedure.events]]).
     std::vector<Section> sections(const char* key);
+    /// The names of the keys in this table (sorted), each marked as asked for: the caller reads
+    /// every one (named sub-tables such as [materials.steel]).
+    std::vector<std::string> keys();
 
     /// `key` is valid in this table, but only `when` (e.g. "shape = \"polygon\""), which does not
     /// hold here: finish() says so, rather than "unknown key".
