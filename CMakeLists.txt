@@ -48,9 +48,11 @@ add_library(orehold_core STATIC
   adapters/walls.cpp
   adapters/world.cpp
   adapters/world_contacts.cpp
+  adapters/world_energy.cpp
   adapters/world_state.cpp
 )
 target_include_directories(orehold_core PUBLIC adapters)
+set_source_files_properties(adapters/box2d_broadphase.cpp PROPERTIES COMPILE_DEFINITIONS OREHOLD_BOX2D_VERSION="${box2d_VERSION}")
 target_link_libraries(orehold_core PUBLIC box2d::box2d Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX)
 
 include(app/output/outputs.cmake)
@@ -61,6 +63,7 @@ find_package(CLI11 REQUIRED)
 
 # The application layer: scenario files, the procedure runner, the subcommands. No physics.
 add_library(orehold_app STATIC
+  app/build/build_info.cpp
   app/commands.cpp
   app/export/export_lammps.cpp
   app/export/import_lammps.cpp
@@ -73,6 +76,7 @@ add_library(orehold_app STATIC
   app/run/cargo_shape.cpp
   app/run/checkpoint_file.cpp
   app/run/derived.cpp
+  app/run/energy_report.cpp
   app/run/janssen.cpp
   app/run/pour.cpp
   app/run/progress.cpp
@@ -103,6 +107,23 @@ add_library(orehold_app STATIC
   app/sweep/sweep_table.cpp
 )
 target_include_directories(orehold_app PUBLIC app)
+# The build's identity (app/build/build_info.h): the commit at every build, the rest at configure time.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(orehold_options COMPILE_OPTIONS)
+string(JOIN " " orehold_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${orehold_options})
+target_compile_definitions(orehold_app PRIVATE
+  OREHOLD_RELEASE="${PROJECT_VERSION}"
+  OREHOLD_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  OREHOLD_FLAGS="${orehold_flags}"
+  OREHOLD_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+set(build_version_h ${CMAKE_BINARY_DIR}/generated/build_version.h)
+add_custom_target(orehold_build_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${build_version_h}
+          -P ${PROJECT_SOURCE_DIR}/tools/build_version.cmake
+  BYPRODUCTS ${build_version_h}
+  COMMENT "git describe for the build's version")
+add_dependencies(orehold_app orehold_build_version)
+target_include_directories(orehold_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 target_link_libraries(orehold_app PUBLIC orehold_core orehold_output Threads::Threads tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -132,6 +153,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_contact_law.cpp
     tests/test_lammps_export.cpp
     tests/test_disc_on_wall.cpp
+    tests/test_energy.cpp
     tests/test_loading_rig.cpp
     tests/test_motion.cpp
     tests/test_motion_frames.cpp

@@ -4,6 +4,9 @@
 
 namespace oh {
 
+// The package's version (CMake's box2d_VERSION): Box2D 2.4.1's own b2_version still says 2.4.0.
+std::string box2dVersion() { return OREHOLD_BOX2D_VERSION; }
+
 Box2dBroadphase::Box2dBroadphase(double skin_m) : scale_(b2_aabbExtension / skin_m), tree_(std::make_unique<b2DynamicTree>()) {}
 
 void Box2dBroadphase::clear() { tree_ = std::make_unique<b2DynamicTree>(); }

@@ -10,12 +10,16 @@
 // so the contact lists consult the tree only for bodies that moved (see contact_list.h).
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include <box2d/b2_dynamic_tree.h>
 
 #include "vec2.h"
 
 namespace oh {
+
+/// The version of the Box2D package built against ("2.4.1").
+std::string box2dVersion();
 
 /// A body in the tree: a particle index (>= 0) or a wall, stored as -(wall index + 1).
 using BodyRef = int32_t;

@@ -46,6 +46,7 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     for (size_t i = 0; i < p_.size(); ++i)
         if (!(p_.radius[i] > 0.0 && std::isfinite(p_.radius[i])))
             throw InputError(fmt::format("particles: particle {} has radius {} m (allowed: > 0)", i, p_.radius[i]));
+    energy_on_ = def.energy_balance;
     limit_ = criticalTimeStep(law_, p_);
     dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
     setRotationLimits(0);
@@ -55,6 +56,10 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     rebuildPairs({}, {});
     contactForces();
     rotationCap();
+    if (energy_on_) {
+        accountElastic();
+        energy_.initial = kineticEnergy() + energy_.contacts.elastic();
+    }
 }
 
 void World::checkTimeStep()
@@ -91,6 +96,7 @@ void World::rebuildPairs(const std::vector<Contact>& particle_history, const std
         wall_proxy_[w] = broadphase_.add(wallRef(int(w)), lo, hi);
     }
     contacts_ = ContactList();
+    contact_energy_.clear();  // its entries belonged to the old lists
     incidence_dirty_ = true;
     contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
                      [this](Contact& c, bool wall) { initContact(c, wall); });
@@ -121,6 +127,8 @@ void World::addParticles(const Particles& more)
     for (size_t i = first; i < p_.size(); ++i)
         if (p_.shape[i] >= 0) p_.shape[i] += shape_offset;
     for (size_t i = first; i < p_.size(); ++i) p_.force[i] = p_.mass[i] * gravity_;
+    if (energy_on_)
+        for (size_t i = first; i < p_.size(); ++i) energy_.added += particleKinetic(i);
     checkTimeStep();
     setRotationLimits(first);
     rebuildPairs(contacts_.particle, contacts_.wall);
@@ -133,6 +141,7 @@ void World::removeParticles(const std::vector<uint8_t>& remove)
     for (size_t i = 0; i < p_.size(); ++i)
         if (!remove[i]) new_index[i] = n++;
     if (size_t(n) == p_.size()) return;
+    if (energy_on_) accountRemoved(remove, -1);
     forEachArray(p_, p_, [&](auto& a, const auto&) {
         size_t out = 0;
         for (size_t i = 0; i < a.size(); ++i)
@@ -182,8 +191,10 @@ void World::step()
     findPairs();
     contactForces();
     frameForces();
+    if (energy_on_) accountStep();
     rotationCap();
     kick();
+    if (energy_on_) accountCap();
 }
 
 void World::computeForces()
@@ -197,18 +208,13 @@ void World::computeForces()
 void World::frameForces()
 {
     const FrameMotion& f = frame_;
-    if (f.omega_rad_s == 0 && f.alpha_rad_s2 == 0 && f.centre_acceleration_m_s2 == Vec2::Zero()) return;
-    const double w2 = f.omega_rad_s * f.omega_rad_s;
+    if (!f.active()) return;
     const int64_t n = int64_t(p_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
     for (int64_t i = 0; i < n; ++i) {
-        const Vec2 r = p_.pos[i] - f.centre_m;
-        // Translational, Euler, centrifugal (-omega x (omega x r) = omega^2 r in the plane) and
-        // Coriolis. The velocity is the half-step one the contact dashpots see too (kickDrift):
-        // the Coriolis force lags by dt/2, an error of order omega dt, and does no work either way.
-        const Vec2 a = -f.centre_acceleration_m_s2 - crossZ(f.alpha_rad_s2, r) + w2 * r
-                       - 2.0 * crossZ(f.omega_rad_s, p_.vel[i]);
-        p_.force[i] += p_.mass[i] * a;
+        // The velocity is the half-step one the contact dashpots see too (kickDrift): the
+        // Coriolis force lags by dt/2, an error of order omega dt, and does no work either way.
+        p_.force[i] += p_.mass[i] * f.acceleration(p_.pos[i], p_.vel[i]);
         p_.torque[i] -= p_.inertia[i] * f.alpha_rad_s2;
     }
 }
@@ -239,6 +245,7 @@ void World::moveWalls()
         const WallState before = wall_state_[w];
         wall_state_[w] = wallStateAt(walls_[w], time_s_);
         if (!wall_state_[w].active) {
+            if (energy_on_) accountRemoved({}, int(w));
             broadphase_.remove(wall_proxy_[w]);
             wall_proxy_[w] = -1;
             contacts_.dropWall(int(w));
@@ -284,9 +291,11 @@ void World::rotationCap()
 {
     if (!isParticleCap(law_.rolling)) return;
     const int64_t n = int64_t(p_.size());
+    if (energy_on_) cap_torque_.resize(p_.size());
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
     for (int64_t i = 0; i < n; ++i) {
         if (!p_.isDisc(size_t(i))) continue;  // the cap stands in for angularity; polygons have their own
+        if (energy_on_) cap_torque_[size_t(i)] = p_.torque[i];
         const RotationCapResult r = applyRotationCap(law_.rolling, p_.torque[i], p_.m_lim[i]);
         p_.torque[i] = r.torque;
         p_.locked[i] = r.locked;
@@ -298,10 +307,19 @@ void World::kick()
     const double h = 0.5 * dt_;
     const int64_t n = int64_t(p_.size());
     int64_t bad = n;  // the first particle with a non-finite state, n when none
+    const bool cap_loss = energy_on_ && isParticleCap(law_.rolling);
+    if (cap_loss) cap_loss_.assign(p_.size(), 0.0);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel()) reduction(min : bad)
     for (int64_t i = 0; i < n; ++i) {
+        const double omega_half = p_.omega[i];
         p_.vel[i] += (h / p_.mass[i]) * p_.force[i];
         p_.omega[i] = p_.locked[i] ? locked_spin_ : p_.omega[i] + h * p_.torque[i] / p_.inertia[i];
+        if (cap_loss && p_.isDisc(size_t(i)) && (p_.locked[i] || cap_torque_[i] != p_.torque[i])) {
+            // This half kick, and the next step's first one, which will use the same capped torque.
+            const double omega_next = p_.omega[i] + h * p_.torque[i] / p_.inertia[i];
+            cap_loss_[i] = capDissipation(p_.inertia[i], h, cap_torque_[i], omega_half, p_.omega[i])
+                           + capDissipation(p_.inertia[i], h, cap_torque_[i], p_.omega[i], omega_next);
+        }
         if (!std::isfinite(p_.vel[i].x() + p_.vel[i].y() + p_.omega[i] + p_.pos[i].x() + p_.pos[i].y())) bad = std::min(bad, i);
     }
     if (bad < n)
@@ -317,6 +335,13 @@ double World::kineticEnergy() const
     double e = 0.0;
     for (size_t i = 0; i < p_.size(); ++i)
         e += 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.inertia[i] * p_.omega[i] * p_.omega[i]);
+    return e;
+}
+
+double World::rotationalKineticEnergy() const
+{
+    double e = 0.0;
+    for (size_t i = 0; i < p_.size(); ++i) e += 0.5 * p_.inertia[i] * p_.omega[i] * p_.omega[i];
     return e;
 }
 

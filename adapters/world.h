@@ -17,6 +17,7 @@
 #include "contact_law/contact_law.h"
 #include "contact_list.h"
 #include "contact_points.h"
+#include "energy_balance.h"
 #include "material.h"
 #include "polygon_contact.h"
 #include "particles.h"
@@ -36,6 +37,9 @@ struct WorldDef {
     double max_overlap_fraction = 0.5;
     /// Broadphase skin as a fraction of the smallest radius (see box2d_broadphase.h).
     double skin_fraction = 0.25;
+    /// Keeps the energy balance (energy_balance.h) every step: a serial pass over the contacts
+    /// and particles, so off unless asked for (orehold_bench runs without it).
+    bool energy_balance = false;
     MaterialDef material;
     WallMaterialDef wall_material;
     ContactLawDef contact;
@@ -50,6 +54,16 @@ struct FrameMotion {
     double alpha_rad_s2 = 0;                 ///< and its rate of change
     Vec2 centre_acceleration_m_s2 = Vec2::Zero(); ///< a0: of the centre, relative to inertial space
     Vec2 centre_m = Vec2::Zero();
+
+    bool active() const { return omega_rad_s != 0 || alpha_rad_s2 != 0 || centre_acceleration_m_s2 != Vec2::Zero(); }
+    /// The fictitious acceleration of a particle at x moving at v (relative to the frame).
+    Vec2 acceleration(const Vec2& x, const Vec2& v) const
+    {
+        const Vec2 r = x - centre_m;
+        // Translational, Euler, centrifugal (-omega x (omega x r) = omega^2 r in the plane) and Coriolis.
+        return -centre_acceleration_m_s2 - crossZ(alpha_rad_s2, r) + (omega_rad_s * omega_rad_s) * r
+               - 2.0 * crossZ(omega_rad_s, v);
+    }
 };
 
 class World {
@@ -93,7 +107,14 @@ public:
 
     /// Translational + rotational kinetic energy, J/m.
     double kineticEnergy() const;
+    double rotationalKineticEnergy() const;
     double totalMass() const;
+
+    /// The energy balance since the World was made (WorldDef::energy_balance; zeros without it).
+    bool keepsEnergyBalance() const { return energy_on_; }
+    const EnergyBalance& energyBalance() const { return energy_; }
+    /// Puts back a saved balance (checkpoints).
+    void setEnergyBalance(const EnergyBalance& b) { energy_ = b; }
 
     /// Adds particles during a run (pouring in layers). They must not overlap anything much.
     void addParticles(const Particles& more);
@@ -137,21 +158,34 @@ private:
         c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
         c.points = 0;
         if (threads_ > 1) results_[u] = ContactResult{};
+        if (energy_on_) contact_energy_[u] = ContactEnergy{};
     }
     /// Records an overlap beyond the limit, for the report after the pass.
     void blowUp(BlowUp& out, const Contact& c, int first, int second, double overlap, double r_min) const;
-    void evaluateContactPoints(ContactPointRow* rows, size_t count) const;
-    /// The points' forces summed per contact into results_, with the contact's rolling resistance.
-    void sumContactPoints(const ContactPointRow* rows, size_t count);
+    /// energy (null: not kept): each point's energy terms.
+    void evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const;
+    /// The points' forces summed per contact into results_, with the contact's rolling resistance;
+    /// with energy (the points' terms), the contact's into contact_energy_.
+    void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy);
     /// Ai et al.'s per-contact rolling models for a disc j and a disc i (or a wall, i < 0):
-    /// the torque on the first body.
-    double rollingResistance(Contact& c, int i, int j, double wall_omega) const;
+    /// the torque on the first body; e (may be null) gets the rolling energy terms.
+    double rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const;
     /// Every particle's force and torque: gravity plus its contacts' results, in pair-list order.
     void gatherContactResults();
     void buildIncidence();
     void frameForces();
     void rotationCap();
     void kick();
+    /// Energy balance (world_energy.cpp): the step's contact terms in pair-list order and the
+    /// work of gravity and of the frame, with the half-step velocities; then the cap's share.
+    void accountStep();
+    void accountCap();
+    /// The elastic energy now, from the last contact stage (no work or dissipation added).
+    void accountElastic();
+    double particleKinetic(size_t i) const;
+    /// The particles with particles[i] != 0, or wall `wall`, leave: their kinetic energy and
+    /// their contacts' elastic energy go to `removed`.
+    void accountRemoved(const std::vector<uint8_t>& particles, int wall);
     void initContact(Contact& c, bool wall) const;
     void setRotationLimits(size_t first);
     void checkTimeStep();
@@ -197,6 +231,13 @@ private:
     std::vector<ContactPointStream> block_points_;  ///< per thread, reused from step to step
     std::vector<BlowUp> blow_ups_;                  ///< per block
     std::unique_ptr<Box2dPolygons> polygons_;
+
+    bool energy_on_ = false;
+    EnergyBalance energy_;
+    std::vector<ContactEnergy> contact_energy_;             ///< per pair-list entry, the last stage
+    std::vector<std::vector<ContactEnergy>> block_energy_;  ///< per thread: the block's points
+    std::vector<double> cap_torque_;                        ///< per particle: the torque before the cap
+    std::vector<double> cap_loss_;                          ///< per particle: the cap's share this step
 };
 
 } // namespace oh

@@ -66,6 +66,10 @@ void World::contactForces()
     const size_t blocks = (n + kBlock - 1) / kBlock;
     blow_ups_.assign(blocks, BlowUp{});
     block_points_.resize(size_t(threads_));
+    if (energy_on_) {
+        contact_energy_.resize(n);
+        block_energy_.resize(size_t(threads_));
+    }
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
     for (size_t b = 0; b < blocks; ++b) {
         ContactPointStream& points = block_points_[size_t(omp_get_thread_num())];
@@ -73,8 +77,13 @@ void World::contactForces()
         const size_t end = std::min(n, (b + 1) * kBlock);
         const size_t count = emitContactPoints(b * kBlock, end, points.data(), blow_ups_[b]);
         if (blow_ups_[b].hit) continue;
-        evaluateContactPoints(points.data(), count);
-        sumContactPoints(points.data(), count);
+        ContactEnergy* energy = nullptr;
+        if (energy_on_) {
+            block_energy_[size_t(omp_get_thread_num())].resize(2 * kBlock);
+            energy = block_energy_[size_t(omp_get_thread_num())].data();
+        }
+        evaluateContactPoints(points.data(), count, energy);
+        sumContactPoints(points.data(), count, energy);
     }
     for (const BlowUp& e : blow_ups_)
         if (e.hit) overlapBlowUp(e.particle, e.overlap, e.radius, e.other, e.wall);
@@ -148,7 +157,7 @@ void World::blowUp(BlowUp& out, const Contact& c, int first, int second, double 
     out = BlowUp{true, first >= 0 ? first : second, overlap, r_min, first >= 0 ? second : -1, first >= 0 ? -1 : c.j};
 }
 
-void World::evaluateContactPoints(ContactPointRow* rows, size_t count) const
+void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const
 {
     // The law's constants per kind of point: [wall][two-point manifold].
     PointParams params[2][2];
@@ -162,17 +171,23 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count) const
         PointParams p = params[r.first < 0][r.count > 1];
         p.c_n = r.c_n;
         p.tangential.c_t = r.c_t;
+        const double xi_old = r.xi;
         const PointForce f = evaluatePoint(p, r.motion, dt_, r.xi);
         r.f_n = f.f_n;
         r.f_t = f.f_t;
         r.sliding = f.sliding;
+        if (energy)
+            energy[q] = pointEnergy(p.k_n, p.friction ? p.tangential.k_t : 0.0, p.tangential.c_t, r.motion.overlap_m,
+                                    r.motion.approach_m_s, r.motion.slip_m_s, dt_, f.f_n, xi_old, r.xi, f.sliding,
+                                    p.friction && (!f.sliding || law_.reset == SlipReset::spring_dashpot));
     }
 }
 
-void World::sumContactPoints(const ContactPointRow* rows, size_t count)
+void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy)
 {
     Vec2 centre = Vec2::Zero();
     ContactResult out;
+    ContactEnergy contact_energy;
     for (size_t q = 0; q < count; ++q) {
         const ContactPointRow& r = rows[q];
         const bool wall = r.first < 0;
@@ -184,6 +199,21 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count)
             c.f_n = c.f_t = 0.0;
             c.sliding = false;
             centre = Vec2::Zero();
+            contact_energy = ContactEnergy{};
+        }
+        if (energy) {
+            if (!c.touching) {
+                // A contact's first step: the integrator applies each force half a step before
+                // and half a step after its evaluation, so the dashpots of the first work over
+                // a quarter less than c v^2 dt (with the last step's, this sums to the work done).
+                ContactEnergy first = energy[q];
+                first.normal_dashpot *= 0.75;
+                first.tangential_dashpot *= 0.75;
+                contact_energy.add(first);
+            } else {
+                contact_energy.add(energy[q]);
+            }
+            if (wall) contact_energy.wall_work += force.dot(wall_state_[c.j].velocityAt(r.point)) * dt_;
         }
         out.force += force;
         out.torque_second += cross(r.point - p_.pos[j], force);
@@ -202,10 +232,14 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count)
         c.touching = true;
         out.touching = 1;
         if (p_.isDisc(j) && (wall || p_.isDisc(i))) {
-            const double m_first = rollingResistance(c, i, j, wall ? wall_state_[c.j].omega : 0.0);
+            const double wall_omega = wall ? wall_state_[c.j].omega : 0.0;
+            const double m_first = rollingResistance(c, i, j, wall_omega, energy ? &contact_energy : nullptr);
             out.torque_second -= m_first;
             out.torque_first += m_first;
+            // The wall turns against the torque the contact puts on it.
+            if (energy && wall) contact_energy.wall_work -= m_first * wall_omega * dt_;
         }
+        if (energy) contact_energy_[size_t(r.contact)] = contact_energy;
         if (threads_ > 1) {
             results_[size_t(r.contact)] = out;
             continue;
@@ -222,7 +256,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count)
     }
 }
 
-double World::rollingResistance(Contact& c, int i, int j, double wall_omega) const
+double World::rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const
 {
     if (law_.rolling != RollingModel::constant_torque && law_.rolling != RollingModel::epsd) return 0.0;
     const bool wall = i < 0;
@@ -232,8 +266,11 @@ double World::rollingResistance(Contact& c, int i, int j, double wall_omega) con
     const RollingContactParams rp = rollingContactParams(law_.rolling, wall ? law_.k_n_pw : law_.k_n_pp, law_.mu_r,
                                                          law_.eta_r, law_.f_r, r_r, i_r, c.f_n);
     // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
-    const double omega_first = wall ? wall_omega : p_.omega[i];
-    return rollingContactTorque(law_.rolling, rp, omega_first - p_.omega[j], dt_, c.theta_r);
+    const double omega_rel = (wall ? wall_omega : p_.omega[i]) - p_.omega[j];
+    const double theta_old = c.theta_r;
+    const double m_first = rollingContactTorque(law_.rolling, rp, omega_rel, dt_, c.theta_r);
+    if (e) rollingEnergy(rp.k_r, m_first, omega_rel, dt_, theta_old, c.theta_r, *e);
+    return m_first;
 }
 
 void World::buildIncidence()

@@ -11,7 +11,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-2";
+constexpr char kMagic[16] = "orehold-state-3";
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -95,6 +95,7 @@ void writeWorldState(std::ostream& out, const World& w)
     putArray(out, p.shape), putArray(out, p.shapes);
     putArray(out, w.contacts().particle);
     putArray(out, w.contacts().wall);
+    put(out, w.energyBalance());
 }
 
 void readWorldState(std::istream& in, World& w, const std::string& source)
@@ -129,8 +130,13 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
             throw InputError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
     for (const std::vector<Contact>* list : {&pc, &wc})
         for (const Contact& c : *list) checkContact(c, source);
+    const EnergyBalance energy = r.get<EnergyBalance>();
+    const double* terms = reinterpret_cast<const double*>(&energy);
+    for (size_t k = 0; k < sizeof energy / sizeof(double); ++k)
+        if (!std::isfinite(terms[k])) throw InputError(fmt::format("{}: energy balance not finite", source));
     try {
         w.restore(t, step, std::move(p), pc, wc);
+        w.setEnergyBalance(energy);
     } catch (const SimulationError& e) { // e.g. a saved contact the broadphase does not find
         throw InputError(fmt::format("{}: {}", source, e.what()));
     }

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "build/build_info.h"
 #include "commands.h"
 #include "errors.h"
 #include "scenario/key_table.h"
@@ -10,8 +11,14 @@
 
 int main(int argc, char** argv)
 {
+    oh::setCommandLine(argc, argv);
     CLI::App app{"orehold: wall and floor pressure of granular cargo by the discrete element method (2D)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::function<std::string()>([] {
+        std::string text = oh::versionText();
+        text.pop_back();  // CLI11 adds the last newline
+        return text;
+    }), "print the version (git commit), the compiler and its flags, and the Box2D version");
 
     oh::RunArgs run;
     CLI::App* run_cmd = app.add_subcommand("run", "run a scenario file");

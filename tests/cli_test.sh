@@ -63,6 +63,22 @@ cp "$work/good.bin" "$work/run/checkpoint.bin"
 "$bin" resume "$work/run" --quiet || fail "resume exited $?"
 [ -f "$work/run/summary.json" ] || fail "no summary after resume"
 for f in index.html run.js frames/index.js; do [ -f "$work/run/$f" ] || fail "no $f after resume"; done
+# Traceable: --version names the commit, the compiler and Box2D; summary.json the same build and
+# the command line of the process that wrote it.
+"$bin" --version > "$work/version.txt" || fail "--version exited $?"
+grep -Eq '^orehold [0-9]+\.[0-9]+\.[0-9]+ \((unknown|[0-9a-z.-]+)(, with uncommitted changes)?\)$' "$work/version.txt" \
+  || fail "--version line 1: $(head -1 "$work/version.txt")"
+grep -q "^compiler: GNU\|^compiler: Clang" "$work/version.txt" || fail "--version: no compiler: $(cat "$work/version.txt")"
+grep -q "^Box2D: 2.4.1$" "$work/version.txt" || fail "--version: no Box2D version: $(cat "$work/version.txt")"
+python3 - "$work/run/summary.json" "$work/version.txt" <<'PY' || fail "summary.json build block"
+import json, sys
+b = json.load(open(sys.argv[1]))["build"]
+first = open(sys.argv[2]).readline()
+assert f"({b['git_describe']}" in first, (b, first)
+assert b["dirty"] == b["git_describe"].endswith("-dirty"), b
+assert b["box2d"] == "2.4.1" and b["cores"] >= 1 and "-ffp-contract=off" in b["flags"], b
+assert b["command_line"][1:] == ["resume", sys.argv[1].rsplit("/", 1)[0], "--quiet"], b["command_line"]
+PY
 
 "$bin" run "$src/scenarios/tutorial/small_box.toml" --serve 70000 --out "$work/serve" --quiet 2> "$work/serve.txt"; rc=$?
 [ $rc -eq 2 ] || fail "--serve 70000 exited $rc, expected 2"

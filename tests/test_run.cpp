@@ -74,6 +74,12 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
     CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));
+    // The energy balance closes (tests/test_energy.cpp for its terms); the build is recorded.
+    CHECK(std::abs(r["energy"]["residual_fraction"].get<double>()) < 0.01);
+    CHECK(r["energy"]["work_gravity_j_m"].get<double>() > 0.0);
+    CHECK(s["build"]["box2d"] == "2.4.1");
+    CHECK(s["build"]["cores"].get<unsigned>() >= 1);
+    CHECK(!s["build"]["git_describe"].get<std::string>().empty());
     for (const auto& entry : fs::recursive_directory_iterator(dir))
         CHECK_MESSAGE(entry.path().string().find(".tmp") == std::string::npos, entry.path().string());
 }

@@ -33,6 +33,7 @@ World pouringMixture(int threads, const std::string& rolling, int count, double 
     }
     WorldDef def;
     def.threads = threads;
+    def.energy_balance = true;
     def.gravity_m_s2 = Vec2(0, -98.1);  // ten g: the lattice collapses in few steps
     def.contact.rolling = rolling;
     World w(def, std::move(p), boxWalls(x_max_m, 0.45, false));
@@ -56,6 +57,7 @@ void checkSameRun(const World& one, const World& many)
     CHECK(sameBits(one.particles().force, many.particles().force));
     CHECK(sameBits(one.particles().torque, many.particles().torque));
     CHECK(sameBits(one.particles().contact_count, many.particles().contact_count));
+    CHECK(std::memcmp(&one.energyBalance(), &many.energyBalance(), sizeof(EnergyBalance)) == 0);
     REQUIRE(one.contacts().particle.size() == many.contacts().particle.size());
     for (size_t n = 0; n < one.contacts().particle.size(); ++n) {
         const Contact &a = one.contacts().particle[n], &b = many.contacts().particle[n];

@@ -1,9 +1,10 @@
 // Benchmark (not a test): settles ~2800 discs of radius 3-5 mm in the paper's 400 x 450 mm box,
 // then times a fixed number of steps of the settled packing. Prints particle-steps/s, contacts
 // per particle and peak memory. Run several times and quote the median: this machine is shared.
-//   orehold_bench [steps] [repeats] [disc|pentagon|hexagon|octagon|irregular] [settle_s] [threads]
+//   orehold_bench [steps] [repeats] [disc|pentagon|hexagon|octagon|irregular] [settle_s] [threads] [energy]
 // settle_s (default 1.5 s discs, 2.5 s polygons) shortens the settling for quick comparisons;
-// threads (default 1; 0: all cores) is WorldDef::threads.
+// threads (default 1; 0: all cores) is WorldDef::threads; energy 1 keeps the energy balance
+// (WorldDef::energy_balance, off by default, as in the figures of README.md's Speed).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +34,7 @@ int main(int argc, char** argv)
     const std::string shape = argc > 3 ? argv[3] : "disc";
     const double settle_s = argc > 4 ? std::atof(argv[4]) : shape == "disc" ? 1.5 : 2.5;
     const int threads = argc > 5 ? std::atoi(argv[5]) : 1;
+    const bool energy = argc > 6 && std::atoi(argv[6]) != 0;
     // Polygons reach beyond their equivalent disc: lay the lattice out for discs this much bigger.
     const double bound = shape == "disc" ? 1.0 : 1.45;
     SizeDistributionDef sizes;
@@ -52,6 +54,7 @@ int main(int argc, char** argv)
     WorldDef def;
     if (shape != "disc") def.contact.rolling = "none";
     def.threads = threads;
+    def.energy_balance = energy;
     World w(def, particles, boxWalls(0.4, 2.0, false));
     const auto t_settle = std::chrono::steady_clock::now();
     w.advanceTo(settle_s);

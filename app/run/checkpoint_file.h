@@ -10,7 +10,7 @@
 
 namespace oh {
 
-constexpr uint32_t kCheckpointFormat = 3;
+constexpr uint32_t kCheckpointFormat = 4;
 /// Magic (16), format, reserved (4 each), layout, scenario hash, payload length, checksum (8 each).
 constexpr size_t kCheckpointHeaderBytes = 56;
 

@@ -52,8 +52,9 @@ struct PayloadReader {
 
 CheckpointStamp checkpointStamp(const ScenarioDef& sc)
 {
-    const std::string layout = fmt::format("RunClock {} Contact {} PolygonShape {} Vec2 {} ShiftDetector {}", sizeof(RunClock),
-                                           sizeof(Contact), sizeof(PolygonShape), sizeof(Vec2), ShiftDetector::stateBytes());
+    const std::string layout = fmt::format("RunClock {} Contact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}",
+                                           sizeof(RunClock), sizeof(Contact), sizeof(PolygonShape), sizeof(Vec2),
+                                           ShiftDetector::stateBytes(), sizeof(EnergyBalance));
     return {fnv1a64(layout), fnv1a64(scenarioJson(sc).dump())};
 }
 

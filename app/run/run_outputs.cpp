@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include "atomic_file.h"
+#include "build/build_info.h"
 #include "csv_writer.h"
 #include "packing.h"
 #include "run/derived.h"
+#include "run/energy_report.h"
 #include "run/run_figures.h"
 #include "run/rule_compare.h"
 #include "run/runner.h"
@@ -170,6 +172,7 @@ std::vector<ExpectOutcome> Runner::writeResults() const
         results["pour"] = {{"mass_kg_m", clock_.pour.mass_kg_m}, {"particles", clock_.pour.particles},
                            {"end_s", clock_.pour.end_s}, {"stopped_by", clock_.pour.done == 2 ? "level" : "mass"}};
     if (sc_.shift.detect) results.update(shiftResults());
+    if (w.keepsEnergyBalance()) results["energy"] = energyResultsJson(w);
     if (janssen)
         results["janssen"] = {{"k0", janssen->k0}, {"c1_per_m", janssen->c1_per_m},
                               {"unit_weight_n_m3", janssen->unit_weight_n_m3}, {"bottom_pa", janssen->bottomPa()}};
@@ -188,7 +191,7 @@ std::vector<ExpectOutcome> Runner::writeResults() const
         {"events_start_s", clock_.t0_s},
     };
     const std::vector<ExpectOutcome> expectations = checkExpectations(sc_.expect, results);
-    nlohmann::json summary = {{"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
+    nlohmann::json summary = {{"build", buildJson()}, {"scenario", scenarioJson(sc_)}, {"derived", derivedJson(sc_, w)},
                               {"timings", timings}, {"results", results},
                               {"expectations", expectationsJson(expectations)}};
     writeFileAtomically(inDir(dir, "summary.json"), summary.dump(2) + "\n");

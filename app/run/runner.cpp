@@ -9,6 +9,7 @@
 #include "errors.h"
 #include "motion/motion_frames.h"
 #include "scenario/read_motion.h"
+#include "run/energy_report.h"
 #include "run/progress.h"
 #include "run/take_out.h"
 #include "run/tilt_schedule.h"
@@ -23,7 +24,7 @@ double wallClock()
     return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-std::vector<std::string> seriesColumns(const World& w, bool motion, bool shift)
+std::vector<std::string> seriesColumns(const World& w, bool motion, bool shift, bool energy)
 {
     std::vector<std::string> cols = {"t_s", "kinetic_energy_j_m", "contacts", "particles", "phase"};
     for (const WallDef& wd : w.walls()) {
@@ -33,6 +34,7 @@ std::vector<std::string> seriesColumns(const World& w, bool motion, bool shift)
     if (motion)
         for (const char* c : {"roll_deg", "sway_m", "heave_m", "hold_ay_m_s2", "hold_az_m_s2"}) cols.push_back(c);
     if (shift) cols.insert(cols.end(), {"tilt_deg", "shift_moved_fraction"});
+    if (energy) cols.insert(cols.end(), energySeriesColumns().begin(), energySeriesColumns().end());
     return cols;
 }
 
@@ -73,6 +75,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
       shift_(sc_.shift.criterion)
 {
     sc_.world.threads = opt_.threads;
+    sc_.world.energy_balance = sc_.output.energy;
     const bool layered = sc_.fill.method == "layers";
     const int layers = std::min<int>(sc_.fill.layers, int(all_sites_.size()));
     if (sc_.fill.method == "pour") world_ = pourWorld(sc_, clock_.pour);
@@ -82,7 +85,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
         if (e.type == "trim") trims_.push_back(e);
     std::stable_sort(trims_.begin(), trims_.end(), [](const EventDef& a, const EventDef& b) { return a.at_s < b.at_s; });
     sensors_ = std::make_unique<WallSensors>(*world_, sc_.sensors.walls);
-    series_ = CsvTable(seriesColumns(*world_, sc_.motion.active, sc_.shift.detect));
+    series_ = CsvTable(seriesColumns(*world_, sc_.motion.active, sc_.shift.detect, sc_.output.energy));
     // A run killed while writing leaves NAME.tmp.PID beside its files: never results, so gone.
     removeTemporaries(opt_.out_dir);
     if (fresh) {
@@ -341,6 +344,10 @@ void Runner::sampleSeries()
         for (double v : {m.roll_rad * 180 / M_PI, m.offset_m.x(), m.offset_m.y(), a.x(), a.y()}) row.push_back(v);
     }
     if (sc_.shift.detect) row.insert(row.end(), {containerAngleDeg(w.time()), shift_.movedFraction()});
+    if (sc_.output.energy) {
+        const std::vector<double> energy = energySeriesValues(w);
+        row.insert(row.end(), energy.begin(), energy.end());
+    }
     series_.addRow(row);
     clock_.next_series_s += sc_.output.series_every_s;
 }

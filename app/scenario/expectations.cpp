@@ -33,7 +33,8 @@ const std::vector<std::string>& resultKeys()
         "janssen",   // box containers only
         "rule", "cargo", "trim", "pour",  // rule: boxes and holds; pour: fill = pour only
         "shift_onset_deg", "shift_onset_s", "shift_moved_fraction", "shift_displacement_limit_m",
-        "shift_criterion"};  // shift_*: with [shift] detect = true
+        "shift_criterion",   // shift_*: with [shift] detect = true
+        "energy"};           // output.energy = true (the default)
     return keys;
 }
 

@@ -340,6 +340,7 @@ void readOutput(Section s, OutputDef& o)
     o.checkpoint_every_s = s.quantity("checkpoint_every", Dim::time, o.checkpoint_every_s, 0, 1e6, ">= 0 s (0: on a signal only)");
     o.progress_every_s = int(s.integer("progress_every", o.progress_every_s, 1, 3600));
     o.surface_bin_m = s.quantity("surface_bin", Dim::length, 0, 0, 1e3, ">= 0 mm (0: two largest diameters)");
+    o.energy = s.flag("energy", o.energy);
     s.finish();
 }
 

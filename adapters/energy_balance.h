@@ -1,0 +1,106 @@
+#pragma once
+// Energy balance of a World, J/m (per metre of thickness). Every term is computed at the force
+// evaluation of a step, with the half-step velocities the contact law sees (v_{n+1/2}, so a
+// displacement is dt v): the work of gravity, of moving walls and of a moving frame's fictitious
+// forces comes in; the dashpots, the sliders, the rolling resistance and the paper's rotation cap
+// dissipate; particles and walls taken away carry energy out. The kinetic and elastic energies are
+// states. What the bookkeeping leaves over is the integrator's own error (energyResidual).
+#include <cmath>
+
+namespace oh {
+
+/// One contact's terms for one step: elastic energies now, the others this step's increments.
+struct ContactEnergy {
+    double elastic_normal = 0, elastic_tangential = 0, elastic_rolling = 0;
+    double normal_dashpot = 0, tangential_dashpot = 0, sliding = 0, rolling_dashpot = 0, rolling_slider = 0;
+    double wall_work = 0; ///< done by a moving wall on the particle (wall contacts)
+
+    double elastic() const { return elastic_normal + elastic_tangential + elastic_rolling; }
+    void add(const ContactEnergy& e)
+    {
+        elastic_normal += e.elastic_normal, elastic_tangential += e.elastic_tangential, elastic_rolling += e.elastic_rolling;
+        normal_dashpot += e.normal_dashpot, tangential_dashpot += e.tangential_dashpot, sliding += e.sliding;
+        rolling_dashpot += e.rolling_dashpot, rolling_slider += e.rolling_slider, wall_work += e.wall_work;
+    }
+};
+
+/// The run's totals since the World was made. Plain data (checkpointed as raw bytes).
+struct EnergyBalance {
+    double initial = 0;       ///< kinetic + elastic when the World was made
+    double gravity = 0;       ///< work of gravity (a turning gravity included)
+    double walls = 0;         ///< work of moving walls on the particles
+    double frame = 0;         ///< work of the frame's fictitious forces (hold frame)
+    double added = 0;         ///< kinetic energy of particles added (pouring, layers)
+    ContactEnergy contacts;   ///< elastic now; dissipation and wall work summed over the steps
+    double rotation_cap = 0;  ///< spin taken by the paper's cap
+    double removed = 0;       ///< kinetic + elastic energy of particles (sink, trim) and walls taken away
+
+    /// Energy in: the start, work (signed) and particles brought.
+    double in() const { return initial + gravity + walls + frame + added; }
+    double dissipated() const
+    {
+        const ContactEnergy& c = contacts;
+        return c.normal_dashpot + c.tangential_dashpot + c.sliding + c.rolling_dashpot + c.rolling_slider + rotation_cap;
+    }
+};
+
+/// What is left of the balance: kinetic + elastic + dissipated + removed - in, J/m.
+inline double energyResidual(const EnergyBalance& b, double kinetic)
+{
+    return kinetic + b.contacts.elastic() + b.dissipated() + b.removed - b.in();
+}
+
+/// The scale the residual is judged against: the energy at the start and brought in, plus the
+/// absolute value of each work term, J/m.
+inline double energyScale(const EnergyBalance& b)
+{
+    return b.initial + b.added + std::abs(b.gravity) + std::abs(b.walls) + std::abs(b.frame);
+}
+
+/// One contact point's terms. k_n, k_t: the point's springs; overlap and approach rate of the
+/// normal, slip rate v_t; xi_old, xi_new: the tangential spring before and after the step; f_n
+/// the normal force (clamped), sliding: the slider acted; dashpot_t: the tangential dashpot's
+/// force acted (not sliding, or sliding under slip_reset = spring_dashpot).
+inline ContactEnergy pointEnergy(double k_n, double k_t, double c_t, double overlap, double approach, double v_t,
+                                 double dt, double f_n, double xi_old, double xi_new, bool sliding, bool dashpot_t)
+{
+    ContactEnergy e;
+    e.elastic_normal = 0.5 * k_n * overlap * overlap;
+    // The normal force beyond the spring's: the dashpot's; clamped at zero, the spring energy lost
+    // without work while the bodies part, at the spring's force halfway through the step (the
+    // integrator applies each force over half a step before and after, so springs work at
+    // their mean force).
+    if (f_n > 0.0) e.normal_dashpot = (f_n - k_n * overlap) * approach * dt;
+    else e.normal_dashpot = -k_n * (overlap - 0.5 * approach * dt) * approach * dt;
+    e.elastic_tangential = 0.5 * k_t * xi_new * xi_new;
+    if (dashpot_t) e.tangential_dashpot = c_t * v_t * v_t * dt;
+    // The slider takes the part of the tangential displacement the spring did not, at the
+    // spring's mean force over the step.
+    if (sliding) e.sliding = 0.5 * k_t * (xi_old + xi_new) * (xi_old + v_t * dt - xi_new);
+    return e;
+}
+
+/// Rolling resistance terms of one contact: k_r the epsd spring (0 for constant_torque), torque
+/// on the first body, omega_rel = omega_first - omega_second, theta_old/new the epsd history.
+inline void rollingEnergy(double k_r, double torque, double omega_rel, double dt, double theta_old, double theta_new,
+                          ContactEnergy& e)
+{
+    if (k_r == 0.0) {  // constant torque: a slider in rotation
+        e.rolling_slider = -torque * omega_rel * dt;
+        return;
+    }
+    e.elastic_rolling = 0.5 * k_r * theta_new * theta_new;
+    e.rolling_dashpot = -(torque + k_r * theta_new) * omega_rel * dt;
+    e.rolling_slider = 0.5 * k_r * (theta_old + theta_new) * (theta_old + omega_rel * dt - theta_new);
+}
+
+/// Spin energy the paper's cap takes in one half kick of a disc: the contact torque's work over
+/// the half step (its mean spin) less the rotational energy the disc gained. Zero for a disc the
+/// cap does not touch; for a locked disc at rest, zero too.
+inline double capDissipation(double inertia, double h, double torque_contact, double omega_before, double omega_after)
+{
+    return h * torque_contact * 0.5 * (omega_before + omega_after)
+           - 0.5 * inertia * (omega_after * omega_after - omega_before * omega_before);
+}
+
+} // namespace oh
