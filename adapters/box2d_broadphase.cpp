@@ -4,6 +4,10 @@
 #include <box2d/b2_dynamic_tree.h>
 
 namespace oh {
+
+// The package's version (CMake's box2d_VERSION): Box2D 2.4.1's own b2_version still says 2.4.0.
+std::string box2dVersion() { return OREHOLD_BOX2D_VERSION; }
+
 namespace {
 
 b2AABB toBox2d(double scale, const Vec2& lo, const Vec2& hi)

@@ -14,10 +14,14 @@
 #include <cstdint>
 #include <memory>
 #include <type_traits>
+#include <string>
 
 #include "vec2.h"
 
 namespace oh {
+
+/// The version of the Box2D package built against ("2.4.1").
+std::string box2dVersion();
 
 /// A body in the tree: a particle index (>= 0) or a wall, stored as -(wall index + 1).
 using BodyRef = int32_t;
