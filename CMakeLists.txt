@@ -152,6 +152,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_threads.cpp
 
     tests/test_shift_detector.cpp
+    tests/test_sphere.cpp
     tests/test_tilt.cpp
     tests/test_surface_fit.cpp
     tests/test_sweep.cpp

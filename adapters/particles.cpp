@@ -4,9 +4,10 @@
 
 namespace oh {
 
-void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m3)
+void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m3, Body body)
 {
-    const double m = density_kg_m3 * M_PI * radius_m * radius_m;
+    const bool sphere = body == Body::sphere;
+    const double m = density_kg_m3 * M_PI * radius_m * radius_m * (sphere ? 4.0 / 3.0 * radius_m : 1.0);
     pos.push_back(centre);
     vel.push_back(Vec2::Zero());
     force.push_back(Vec2::Zero());
@@ -15,7 +16,7 @@ void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m
     torque.push_back(0.0);
     radius.push_back(radius_m);
     mass.push_back(m);
-    inertia.push_back(0.5 * m * radius_m * radius_m);
+    inertia.push_back((sphere ? 0.4 : 0.5) * m * radius_m * radius_m);
     m_lim.push_back(0.0);
     locked.push_back(0);
     contact_count.push_back(0);

@@ -1,6 +1,8 @@
 #pragma once
 // Particle state as plain arrays (structure of arrays), double precision, SI units per metre of
-// thickness: a disc is a cylinder 1 m long, so mass is kg/m and inertia kg m^2/m.
+// thickness: a disc is a cylinder 1 m long, so mass is kg/m and inertia kg m^2/m. With the sphere
+// body (Body::sphere) every particle is a sphere moving in the plane: the same arrays then hold kg,
+// kg m^2, N and N m (what 3D codes mean by a 2D run).
 #include <cstdint>
 #include <vector>
 
@@ -8,6 +10,10 @@
 #include "vec2.h"
 
 namespace oh {
+
+/// What a round particle is out of the plane: a cylinder 1 m long (m = rho pi r^2, I = m r^2/2),
+/// or a sphere (m = (4/3) rho pi r^3, I = (2/5) m r^2).
+enum class Body { disc, sphere };
 
 struct Particles {
     std::vector<Vec2> pos;       ///< centre of mass, m
@@ -31,8 +37,8 @@ struct Particles {
 
     size_t size() const { return pos.size(); }
 
-    /// Appends a disc at rest. density in kg/m^3.
-    void addDisc(const Vec2& centre, double radius_m, double density_kg_m3);
+    /// Appends a round particle at rest (a disc, or a sphere with Body::sphere). density in kg/m^3.
+    void addDisc(const Vec2& centre, double radius_m, double density_kg_m3, Body body = Body::disc);
     /// Appends a polygon at rest with its centroid at `centre`, turned by angle_rad.
     void addPolygon(const Vec2& centre, const PolygonShape& s, double density_kg_m3, double angle_rad = 0);
     /// Appends particle i of q, state and shape.

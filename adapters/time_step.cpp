@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "contact_law/hertz.h"
 #include "errors.h"
 
 namespace oh {
@@ -19,20 +20,29 @@ double modeLimit(double k, double m_mode, double zeta)
 
 TimeStepLimit criticalTimeStep(const ContactLaw& law, double m, double r, double iota)
 {
+    // Springs of the pair (the particle with its twin: m* = m/2, R* = r/2) and of a wall (m, r).
+    double kn_pp = law.k_n_pp, kn_pw = law.k_n_pw, kt_pp = law.kappa * kn_pp, kt_pw = law.kappa * kn_pw;
+    const bool hertz = law.normal == NormalModel::hertz;
+    if (hertz) {
+        const double v = law.impact_velocity_m_s;
+        const double a_pp = hertzContactRadius(0.5 * r, hertzImpactOverlap(0.5 * m, 0.5 * r, law.e_star_pp, v));
+        const double a_pw = hertzContactRadius(r, hertzImpactOverlap(m, r, law.e_star_pw, v));
+        kn_pp = kHertzTangent * law.e_star_pp * a_pp, kn_pw = kHertzTangent * law.e_star_pw * a_pw;
+        kt_pp = kMindlin * law.g_star_pp * a_pp, kt_pw = kMindlin * law.g_star_pw * a_pw;
+    }
     TimeStepLimit lim;
-    lim.normal_s = std::min(modeLimit(law.k_n_pp, 0.5 * m, law.zeta_n),
-                            modeLimit(law.k_n_pw, m, law.zeta_n));
+    lim.normal_s = std::min(modeLimit(kn_pp, 0.5 * m, law.zeta_n), modeLimit(kn_pw, m, law.zeta_n));
     lim.tangential_s = INFINITY;
     if (law.friction) {
         const double inv_mt = 1.0 / m + r * r / (iota * m * r * r);
         const double mt_pp = 0.5 / inv_mt, mt_pw = 1.0 / inv_mt;
-        lim.tangential_s = std::min(
-            modeLimit(law.kappa * law.k_n_pp, mt_pp, law.zeta_t * std::sqrt(0.5 * m / mt_pp)),
-            modeLimit(law.kappa * law.k_n_pw, mt_pw, law.zeta_t * std::sqrt(m / mt_pw)));
+        lim.tangential_s = std::min(modeLimit(kt_pp, mt_pp, law.zeta_t * std::sqrt(0.5 * m / mt_pp)),
+                                    modeLimit(kt_pw, mt_pw, law.zeta_t * std::sqrt(m / mt_pw)));
     }
     const bool normal_governs = lim.normal_s <= lim.tangential_s;
     lim.critical_s = normal_governs ? lim.normal_s : lim.tangential_s;
     lim.governing = normal_governs ? "normal spring-dashpot" : "tangential spring-dashpot";
+    if (hertz) lim.governing += fmt::format(" at the peak overlap of a {:g} m/s impact (contact.impact_velocity)", law.impact_velocity_m_s);
     return lim;
 }
 

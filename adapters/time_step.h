@@ -10,6 +10,10 @@
 //               the translational m_eff (damping.h).
 // A particle in a packing has several contacts, which raises its highest frequency; the safety
 // factor (default 0.2) covers that.
+// Hertz (spheres): the springs stiffen with the overlap, so the modes take the tangent stiffnesses
+// S_n = 2 E* a, S_t = 8 G* a at the peak overlap of an undamped head-on impact at
+// contact.impact_velocity (hertz.h): a stated bound, not a proof; a harder impact or a deeper
+// static load makes the contact stiffer than the step assumed.
 #include <string>
 
 #include "contact_law/contact_law.h"

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "contact_law/damping.h"
+#include "contact_law/hertz.h"
 #include "errors.h"
 
 namespace oh {
@@ -168,6 +169,12 @@ void World::restore(double time_s, int64_t step, Particles particles,
 void World::initContact(Contact& c, bool wall) const
 {
     const double m_eff = reducedMass(p_.mass[c.i], wall ? INFINITY : p_.mass[c.j]);
+    if (law_.normal == NormalModel::hertz) {
+        // C = 2 zeta sqrt(m* S) with S per metre of contact radius: the kernel multiplies by sqrt(a).
+        c.c_n = dashpotCoefficient(law_.zeta_n, m_eff, kHertzTangent * (wall ? law_.e_star_pw : law_.e_star_pp));
+        c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, kMindlin * (wall ? law_.g_star_pw : law_.g_star_pp));
+        return;
+    }
     const double k_n = wall ? law_.k_n_pw : law_.k_n_pp;
     c.c_n = dashpotCoefficient(law_.zeta_n, m_eff, k_n);
     c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, law_.kappa * k_n);
@@ -270,14 +277,17 @@ void World::findPairs()
 void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) const
 {
     const std::string with = other >= 0 ? fmt::format("particle {}", other) : fmt::format("wall '{}'", walls_[wall].name);
+    // Hertz's tangent stiffness at this overlap: S_n = 2 E* sqrt(R* d).
+    const double k_n = law_.normal != NormalModel::hertz ? (other >= 0 ? law_.k_n_pp : law_.k_n_pw)
+                       : kHertzTangent * (other >= 0 ? law_.e_star_pp : law_.e_star_pw) *
+                             hertzContactRadius(effectiveRadius(p_.radius[i], other >= 0 ? p_.radius[other] : INFINITY), overlap);
     throw SimulationError(fmt::format(
         "blow-up at step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}) m overlaps {} by "
         "{:.3g} mm = {:.0f} % of the radius (limit {:.0f} %). Likely cause: the time step "
         "({:.3g} s, critical {:.3g} s) is too large for the stiffness (K_n = {:.3g} N/m), the "
         "material is too soft for the load, or a wall is driven into the packing too fast.",
         step_, time_s_, i, p_.pos[i].x(), p_.pos[i].y(), with, overlap * 1e3,
-        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s,
-        other >= 0 ? law_.k_n_pp : law_.k_n_pw));
+        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s, k_n));
 }
 
 void World::rotationCap()

@@ -24,7 +24,7 @@ constexpr size_t kBlock = 128;
 /// spring carried over by feature (a new feature starts unloaded). first < 0: the wall is first.
 inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, const WallState* wall, int second,
                      const Vec2& normal, const Vec2& point, double overlap, uint32_t feature, int k, int count,
-                     ContactPointRow& row)
+                     bool hertz, ContactPointRow& row)
 {
     row.contact = int32_t(u);
     row.first = first;
@@ -36,7 +36,11 @@ inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, 
     row.point = point;
     const Vec2 v_first = wall ? wall->velocityAt(point) : Vec2(p.vel[first] + crossZ(p.omega[first], point - p.pos[first]));
     const Vec2 v_rel = p.vel[second] + crossZ(p.omega[second], point - p.pos[second]) - v_first;
-    row.motion = PointMotion{overlap, -v_rel.dot(normal), v_rel.dot(perp(normal))};
+    row.motion = PointMotion{overlap, -v_rel.dot(normal), v_rel.dot(perp(normal)), 0.0};
+    if (hertz) {
+        const double r_star = effectiveRadius(p.radius[second], wall ? INFINITY : p.radius[first]);
+        row.motion.contact_radius_m = hertzContactRadius(r_star, overlap);
+    }
     // Each point of a two-point manifold carries half the pair's springs and dashpots, so a
     // face contact is as stiff as a disc's at the same overlap.
     const double share = count == 1 ? 1.0 : 0.5;
@@ -85,6 +89,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
 {
     // Pairs, then particle-wall contacts; a disc pair (the common case) stays in the loop.
     const size_t n_pair = contacts_.particle.size();
+    const bool hertz = law_.normal == NormalModel::hertz;  // spheres only: never with polygons
     size_t count = 0;
     for (size_t u = begin; u < std::min(end, n_pair); ++u) {
         Contact& c = contacts_.particle[u];
@@ -98,7 +103,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
             }
             const double r_min = std::min(p_.radius[c.i], p_.radius[c.j]);
             if (g.overlap > max_overlap_fraction_ * r_min) blowUp(blow_up, c, c.i, c.j, g.overlap, r_min);
-            writeRow(p_, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, rows[count++]);
+            writeRow(p_, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
@@ -114,7 +119,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
                 continue;
             }
             if (g.overlap > max_overlap_fraction_ * p_.radius[c.i]) blowUp(blow_up, c, -1, c.i, g.overlap, p_.radius[c.i]);
-            writeRow(p_, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, rows[count++]);
+            writeRow(p_, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
@@ -138,7 +143,7 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
             blowUp(blow_up, c, first, second, m.overlap[k], r_min);
             return 0;
         }
-        writeRow(p_, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, rows[k]);
+        writeRow(p_, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
     }
     return m.count;
 }
@@ -156,6 +161,11 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count) const
         for (int two = 0; two < 2; ++two) {
             const double k_n = (two ? 0.5 : 1.0) * (wall ? law_.k_n_pw : law_.k_n_pp);
             params[wall][two] = PointParams{k_n, 0.0, law_.friction, {law_.kappa * k_n, 0.0, wall ? law_.mu_pw : law_.mu_pp, law_.reset}};
+            if (law_.normal != NormalModel::hertz) continue;
+            // Per metre of contact radius (hertz.h); spheres make one-point contacts only.
+            params[wall][two].hertz = true;
+            params[wall][two].k_n = kHertzNormal * (wall ? law_.e_star_pw : law_.e_star_pp);
+            params[wall][two].tangential.k_t = kMindlin * (wall ? law_.g_star_pw : law_.g_star_pp);
         }
     for (size_t q = 0; q < count; ++q) {
         ContactPointRow& r = rows[q];
@@ -229,8 +239,9 @@ double World::rollingResistance(Contact& c, int i, int j, double wall_omega) con
     const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
     const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
     const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
+    // Hertz's dashpot may pull at the end of an impact: no rolling resistance under tension.
     const RollingContactParams rp = rollingContactParams(law_.rolling, wall ? law_.k_n_pw : law_.k_n_pp, law_.mu_r,
-                                                         law_.eta_r, law_.f_r, r_r, i_r, c.f_n);
+                                                         law_.eta_r, law_.f_r, r_r, i_r, std::max(c.f_n, 0.0));
     // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
     const double omega_first = wall ? wall_omega : p_.omega[i];
     return rollingContactTorque(law_.rolling, rp, omega_first - p_.omega[j], dt_, c.theta_r);

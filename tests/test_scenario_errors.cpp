@@ -164,6 +164,24 @@ const BadCase kBad[] = {
      "shift.detect: not with a [motion]"},
     {"[[procedure.events]]\ntype = \"tilt\"\nat = \"1 s\"\n[[procedure.events]]\ntype = \"trim\"\nlevel = \"100 mm\"\nat = \"2 s\"\n"
      "[shift]\ndetect = true\n", "shift.detect: a trim event at 2 s comes after the tilt starts at 1 s"},
+    // Spheres and the Hertz / Mindlin laws: each law with its body and partners.
+    {"[particles]\nbody = \"cube\"\n", ":2: particles.body: unknown value \"cube\" (allowed: disc, sphere)"},
+    {"[particles]\nbody = \"sphere\"\n",
+     "contact.normal: \"hertz_line\" is the line contact of cylinders (allowed with particles.body = \"sphere\": hertz, hooke)"},
+    {"[particles]\nshape = \"polygon\"\nbody = \"sphere\"\n",
+     ":3: particles.body: \"sphere\" is for round particles (allowed with shape = \"polygon\": disc)"},
+    {"[particles]\nbody = \"sphere\"\nfill = \"pour\"\n", "particles.fill: \"pour\" pours discs only, not yet spheres"},
+    {"[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\n",
+     ":2: contact.normal: \"hertz\" is the point contact of spheres: needs particles.body = \"sphere\""},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\n", "contact.tangential = \"linear_history\": not with normal = \"hertz\" (allowed: mindlin, none)"},
+    {"[contact]\ntangential = \"mindlin\"\n", "contact.tangential = \"mindlin\": needs normal = \"hertz\" (normal is \"hertz_line\""},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\nrolling = \"epsd\"\n", "contact.rolling = \"epsd\": not with normal = \"hertz\" yet"},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\ndamping = \"restitution\"\ntangential_damping_ratio = 0.5\n",
+     ":7: contact.tangential_damping_ratio: not with normal = \"hertz\" and damping = \"restitution\""},
+    {"[contact]\nimpact_velocity = \"2 m/s\"\n", ":2: contact.impact_velocity: valid only with normal = \"hertz\""},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\nimpact_velocity = \"0 m/s\"\n", ":6: contact.impact_velocity: \"0 m/s\" is out of range (allowed: 1e-6 to 1e4 m/s)"},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\n[time_step]\nvalue = \"1e-3 s\"\n",
+     "time_step.value = 0.001 s is unstable: the critical step is"},
 };
 
 std::string writeTemp(const std::string& text)

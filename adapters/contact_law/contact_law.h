@@ -14,7 +14,7 @@
 namespace oh {
 
 struct ContactLawDef {
-    std::string normal = "hertz_line";  ///< hertz_line | hooke
+    std::string normal = "hertz_line";  ///< hertz_line | hooke | hertz (spheres)
     std::optional<double> normal_stiffness_n_m; ///< K_n per metre of thickness, N/m (required by hooke)
 
     std::string damping = "ratio";      ///< ratio | restitution | none
@@ -25,7 +25,7 @@ struct ContactLawDef {
     /// is what keeps a critical tangential dashpot stable (README.md, "Tangential damping").
     double tangential_damping_ratio = 1.0;
 
-    std::string tangential = "linear_history"; ///< linear_history | none
+    std::string tangential = "linear_history"; ///< linear_history | none | mindlin (with hertz)
     /// K_t / K_n. Absent: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
     std::optional<double> stiffness_ratio;
     std::string slip_reset = "spring";  ///< spring | spring_dashpot
@@ -39,6 +39,9 @@ struct ContactLawDef {
     /// f of Ai et al. (2011), eq. 25: 1 keeps the epsd dashpot at full mobilisation, 0 drops it
     /// (Lethe, LIGGGHTS).
     double rolling_limit_damping = 0.0;
+    /// hertz: the largest expected impact speed, m/s; the time step takes Hertz's stiffness at the
+    /// peak overlap of such an impact (time_step.h).
+    double impact_velocity_m_s = 1.0;
 };
 
 struct ContactLaw {
@@ -52,6 +55,10 @@ struct ContactLaw {
     double mu_pp = 0, mu_pw = 0;
     RollingModel rolling = RollingModel::none;
     double alpha = 0, mu_r = 0, eta_r = 0, f_r = 0;
+    // hertz + mindlin (hertz.h): the effective moduli, Pa, particle-particle and particle-wall
+    // (k_n_*, kappa stay 0: the springs grow with the overlap), and the time step's impact speed.
+    double e_star_pp = 0, e_star_pw = 0, g_star_pp = 0, g_star_pw = 0;
+    double impact_velocity_m_s = 0;
 };
 
 /// One numeric key of [contact], declared once: the scenario reader, the validation of

@@ -1,7 +1,7 @@
 #pragma once
 // Normal sub-models. In 2D every disc is a cylinder of unit length, so all stiffnesses and forces
-// are per metre of thickness (N/m per m, N per m). Both models are linear in the overlap; they
-// differ only in where K_n comes from.
+// are per metre of thickness (N/m per m, N per m). hertz_line and hooke are linear in the overlap;
+// they differ only in where K_n comes from. hertz, for spheres, is in hertz.h.
 #include <cmath>
 #include <limits>
 
@@ -10,6 +10,7 @@ namespace oh {
 enum class NormalModel {
     hertz_line, ///< K_n = (pi/4) E*, from Young's modulus and Poisson's ratio
     hooke,      ///< K_n given directly
+    hertz,      ///< spheres: F_n = (4/3) E* sqrt(R*) d^(3/2), nonlinear (hertz.h)
 };
 
 /// Effective modulus of two bodies in contact, Pa: 1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2.

@@ -15,7 +15,7 @@ namespace oh {
 namespace {
 
 /// Discs from a run's particles.csv (csv_writer.h: id,x_m,y_m,vx_m_s,vy_m_s,angle_rad,omega_rad_s,
-/// radius_m,mass_kg_m,contacts), with the scenario's density.
+/// radius_m,mass_kg_m,contacts), with the scenario's density (discs: spheres are not exported).
 Particles readParticlesCsv(const std::string& path, double density_kg_m3)
 {
     std::ifstream in(path);

@@ -109,6 +109,12 @@ RollingMap rollingMap(const ScenarioDef& sc, const ContactLaw& law, const std::s
 
 void checkExportable(const ScenarioDef& sc, const World& w, std::vector<std::string>& notes)
 {
+    // Spheres would need `fix nve/sphere` without `disc` (I = 2/5 m r^2) and their units in the
+    // outputs; hertz/mindlin map to hertz/material and mindlin, but none of the 2021 build's
+    // damping forms is the beta form of hertz.h. Not mapped yet.
+    if (sc.shapes.body == "sphere")
+        throw InputError(fmt::format("{}: particles.body = \"sphere\" (and its contact.normal = \"{}\"): not exported yet "
+                                     "(allowed: body = \"disc\")", sc.file, sc.world.contact.normal));
     for (size_t i = 0; i < w.particles().size(); ++i)
         if (!w.particles().isDisc(i))
             throw InputError(fmt::format("{}: particles.shape = \"polygon\": LAMMPS's atom_style sphere holds discs only; "

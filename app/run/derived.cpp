@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "contact_law/damping.h"
+#include "contact_law/hertz.h"
 #include "contact_law/restitution.h"
 #include "scenario/read_motion.h"
 
@@ -106,6 +109,26 @@ SurfaceFit fitSurfaceSampled(const Particles& p, double diameter_m, double trim)
     return fit;
 }
 
+namespace {
+
+/// Hertz has no constant K_n: the moduli replace the linear stiffnesses, and the law's
+/// restitution is the e of hertz.h's damping (exact for a head-on impact; tested).
+void hertzDerived(const ScenarioDef& s, const ContactLaw& law, nlohmann::json& out)
+{
+    for (const char* k : {"k_n_particle_n_m", "k_n_wall_n_m", "k_t_particle_n_m", "stiffness_ratio", "c_n_lightest_pair_n_s_m",
+                          "c_t_lightest_pair_n_s_m"})
+        out.erase(k);
+    out["e_star_particle_pa"] = law.e_star_pp;
+    out["e_star_wall_pa"] = law.e_star_pw;
+    out["g_star_particle_pa"] = law.g_star_pp;
+    out["g_star_wall_pa"] = law.g_star_pw;
+    out["impact_velocity_m_s"] = law.impact_velocity_m_s;
+    out["restitution_of_law"] = hertzRestitution(law.zeta_n);
+    out["sensors_thickness_m"] = s.sensors.walls.thickness_m;
+}
+
+} // namespace
+
 nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
 {
     const Particles& p = w.particles();
@@ -130,6 +153,9 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
     const double sim_max = settles * pr.settle_max_s + pour + events + pr.run_after_s + s.sensors.window_s;
     const double steps_max = sim_max / w.timeStep();
     nlohmann::json out = {
+        {"body", s.shapes.body},
+        {"contact_laws", fmt::format("normal {}, damping {}, tangential {}, rolling {}", s.world.contact.normal,
+                                     s.world.contact.damping, s.world.contact.tangential, s.world.contact.rolling)},
         {"particles", n_total},
         {"particles_at_start", s.fill.method == "pour" ? nlohmann::json(0) : nlohmann::json(p.size())},
         {"pour_duration_s", pour},
@@ -158,6 +184,7 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
         {"estimated_wall_time_at_most_s", steps_max * n_total / kEstimatedParticleStepsPerS},
     };
     if (s.motion.active) out["motion"] = motionScales(s.motion);
+    if (law.normal == NormalModel::hertz) hertzDerived(s, law, out);
     return out;
 }
 

@@ -104,8 +104,9 @@ void readMaterial(Section s, MaterialDef& m, WallMaterialDef& w)
 /// The unit a contact parameter declares, as the reader's dimension and its factor to the member.
 Dim contactDim(const ContactParameter& p, double& per_unit)
 {
-    per_unit = std::string(p.unit) == "deg" ? kDeg : 1.0;
-    return std::string(p.unit) == "deg" ? Dim::angle : Dim::pressure;
+    const std::string unit = p.unit;
+    per_unit = unit == "deg" ? kDeg : 1.0;
+    return unit == "deg" ? Dim::angle : unit == "m/s" ? Dim::velocity : Dim::pressure;
 }
 
 /// Does the chosen sub-model read this key? If not, the reader says which choice it belongs to
@@ -145,6 +146,9 @@ void readContact(Section s, ContactLawDef& c)
             v = s.number(p.key, v, p.lo, p.hi, p.allowed);
         }
     }
+    if (c.normal == "hertz" && c.damping == "restitution" && s.has("tangential_damping_ratio"))
+        s.fail("tangential_damping_ratio", "not with normal = \"hertz\" and damping = \"restitution\" (the tangential "
+                                           "dashpot then follows the restitution, as in LIGGGHTS; allowed with damping = \"ratio\")");
     s.finish();
 }
 
@@ -161,6 +165,9 @@ void readParticles(Section s, ScenarioDef& sc)
     } else {
         for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
     }
+    sh.body = s.choice("body", sh.body, {"disc", "sphere"});
+    if (sh.body == "sphere" && sh.shape == "polygon")
+        s.fail("body", "\"sphere\" is for round particles (allowed with shape = \"polygon\": disc)");
     SizeDistributionDef& d = sc.sizes;
     if (s.has("radii")) {
         d.radii_m = s.quantities("radii", Dim::length, 1e-9, 10, "> 0 mm");
@@ -184,6 +191,7 @@ void readParticles(Section s, ScenarioDef& sc)
         // [pour] says how much: its mass or level.
         for (const char* k : {"count", "fill_height", "layers", "fill_top", "fill_region"}) s.onlyWhen(k, "fill = \"lattice\" or \"layers\"");
         if (sh.shape != "disc") s.fail("fill", "\"pour\" pours discs only (allowed with shape = \"disc\")");
+        if (sh.body == "sphere") s.fail("fill", "\"pour\" pours discs only, not yet spheres (allowed with body = \"sphere\": lattice, layers)");
     } else {
         f.count = int(s.integer("count", 0, 0, 10'000'000));
         f.fill_height_m = s.quantity("fill_height", Dim::length, 0, 0, 1e3, ">= 0 mm");
@@ -382,6 +390,22 @@ void readTimeStep(Section s, WorldDef& w)
     s.finish();
 }
 
+/// The body against the normal law: Hertz's point contact is the spheres', the line contact the
+/// discs'. Spheres spread a wall's force over one layer: sensors.thickness defaults to the
+/// diameter of the mean-area sphere, 2 sqrt(<r^2>), so pressures stay in Pa.
+void checkBody(ScenarioDef& sc, const Section& contact, const Section& sensors)
+{
+    const std::string& normal = sc.world.contact.normal;
+    if (sc.shapes.body == "sphere") {
+        if (normal == "hertz_line")
+            contact.fail("normal", "\"hertz_line\" is the line contact of cylinders (allowed with particles.body = \"sphere\": hertz, hooke)");
+        if (!sensors.has("thickness")) sc.sensors.walls.thickness_m = 2.0 * std::sqrt(meanSquaredRadius(sc.sizes));
+    } else if (normal == "hertz") {
+        contact.fail("normal", "\"hertz\" is the point contact of spheres: needs particles.body = \"sphere\" (the line "
+                               "contact of discs has no closed-form Hertz stiffness; allowed with discs: hertz_line, hooke)");
+    }
+}
+
 /// motion.file, relative to the file it is written in (or, from --set, to the working folder),
 /// made absolute, so that the run folder's scenario.toml (resume) names the same file.
 void absoluteMotionFile(toml::table& root, const Origins& origins)
@@ -436,6 +460,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     readPour(pour, sc);
     readProcedure(procedure, sc.procedure, sc);
     readSensors(sensors, sc.sensors);
+    checkBody(sc, contact, sensors);
     readOutput(output, sc.output);
     readTimeStep(time_step, sc.world);
     readRules(rules, sc.rules);

@@ -50,7 +50,10 @@ struct ShapeDef {
     double elongation = 1.0;        ///< irregular: aspect ratio of the ellipse the points lie on
     double angularity = 0.2;        ///< irregular: radial jitter of the points, 0..0.9
     double polygon_fraction = 1.0;  ///< share of the particles that are polygons (the rest discs)
+    std::string body = "disc";      ///< disc (per metre of thickness) | sphere (spheres in the plane; round only)
 };
+
+inline Body bodyOf(const ShapeDef& s) { return s.body == "sphere" ? Body::sphere : Body::disc; }
 
 struct EventDef {
     std::string type;              ///< remove_wall | tilt | trim

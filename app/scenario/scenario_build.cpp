@@ -218,7 +218,7 @@ Particles scenarioParticles(const ScenarioDef& s)
         const double r_equiv = sites.radius[i] / bound;
         const PolygonShape* unit = shapes.empty() ? nullptr : &shapes[p.size()];
         if (!unit || unit->count == 0) {
-            p.addDisc(sites.pos[i], r_equiv, f.density_kg_m3);
+            p.addDisc(sites.pos[i], r_equiv, f.density_kg_m3, bodyOf(s.shapes));
             continue;
         }
         PolygonShape shape = *unit;

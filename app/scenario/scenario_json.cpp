@@ -2,6 +2,7 @@
 // each key name.
 #include "scenario/scenario.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "contact_law/contact_law.h"
@@ -18,7 +19,8 @@ nlohmann::json contactJson(const ContactLawDef& c)
     nlohmann::json j;
     for (const ContactChoice& ch : contactChoices()) j[ch.key] = c.*ch.value;
     for (const ContactParameter& p : contactParameters()) {
-        const std::string key = *p.unit ? fmt::format("{}_{}", p.key, p.unit) : p.key;
+        std::string key = *p.unit ? fmt::format("{}_{}", p.key, p.unit) : p.key;
+        std::replace(key.begin(), key.end(), '/', '_');  // impact_velocity_m_s
         if (p.value) j[key] = c.*p.value;
         else j[key] = c.*p.optional ? nlohmann::json(*(c.*p.optional)) : nlohmann::json(nullptr);
     }
@@ -73,7 +75,7 @@ nlohmann::json scenarioJson(const ScenarioDef& s)
                       {"wall_youngs_modulus_pa", std::isfinite(s.world.wall_material.youngs_modulus_pa)
                                                      ? json(s.world.wall_material.youngs_modulus_pa) : json("rigid")}}},
         {"contact", contactJson(c)},
-        {"particles", {{"shape", s.shapes.shape}, {"polygon", s.shapes.polygon}, {"sides", s.shapes.sides},
+        {"particles", {{"shape", s.shapes.shape}, {"body", s.shapes.body}, {"polygon", s.shapes.polygon}, {"sides", s.shapes.sides},
                        {"elongation", s.shapes.elongation}, {"angularity", s.shapes.angularity},
                        {"polygon_fraction", s.shapes.polygon_fraction}, {"radius_min_m", s.sizes.r_min_m}, {"radius_max_m", s.sizes.r_max_m},
                        {"classes", s.sizes.classes}, {"radii_m", s.sizes.radii_m}, {"fractions", s.sizes.fractions},
