@@ -131,6 +131,9 @@ TEST_CASE("What LAMMPS cannot express is refused or named")
     CHECK(slip_noted);
     CHECK_THROWS_AS(exportSmallBox({"particles.shape=\"polygon\""}, "none"), InputError);
     CHECK_THROWS_AS(exportSmallBox({"contact.damping_ratio=8.0"}, "none"), InputError);
+    // Spheres and Hertz are not mapped yet.
+    CHECK_THROWS_AS(exportSmallBox({"particles.body=\"sphere\"", "contact.normal=\"hertz\"", "contact.tangential=\"mindlin\""}, "none"),
+                    InputError);
 }
 
 TEST_CASE("import-lammps bins a dump's wall contacts as orehold's sensors do")

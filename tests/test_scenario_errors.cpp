@@ -235,7 +235,7 @@ TEST_CASE("--set overrides are checked like the file, and named as such")
 TEST_CASE("the shipped scenario files load")
 {
     for (const char* f : {"/scenarios/paper/static_box.toml", "/scenarios/tutorial/small_box.toml",
-                          "/scenarios/tutorial/hold_section.toml", "/scenarios/hold/pour_through_hatch.toml",
+                          "/scenarios/tutorial/small_box_spheres.toml", "/scenarios/tutorial/hold_section.toml", "/scenarios/hold/pour_through_hatch.toml",
                           "/scenarios/hold/pour_and_trim.toml", "/scenarios/motion/slow_roll.toml",
                           "/scenarios/motion/static_tilt.toml", "/scenarios/motion/design_roll.toml",
                           "/scenarios/motion/design_roll_inertial.toml", "/scenarios/shift/tilting_box.toml",

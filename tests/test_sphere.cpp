@@ -128,10 +128,10 @@ TEST_CASE("a sphere has m = (4/3) rho pi r^3 and I = (2/5) m r^2; a disc m = rho
     Particles p;
     p.addDisc(Vec2(0, 0), 5e-3, kRho, Body::sphere);
     p.addDisc(Vec2(1, 0), 5e-3, kRho);
-    CHECK(p.mass[0] == doctest::Approx(sphereMass(5e-3)).epsilon(1e-14));
-    CHECK(p.inertia[0] == doctest::Approx(0.4 * sphereMass(5e-3) * 25e-6).epsilon(1e-14));
-    CHECK(p.mass[1] == doctest::Approx(kPi * 25e-6 * kRho).epsilon(1e-14));
-    CHECK(p.inertia[1] == doctest::Approx(0.5 * kPi * 25e-6 * kRho * 25e-6).epsilon(1e-14));
+    CHECK(p.mass[0] == doctest::Approx(sphereMass(5e-3)).epsilon(1e-14).scale(0));
+    CHECK(p.inertia[0] == doctest::Approx(0.4 * sphereMass(5e-3) * 25e-6).epsilon(1e-14).scale(0));
+    CHECK(p.mass[1] == doctest::Approx(kPi * 25e-6 * kRho).epsilon(1e-14).scale(0));
+    CHECK(p.inertia[1] == doctest::Approx(0.5 * kPi * 25e-6 * kRho * 25e-6).epsilon(1e-14).scale(0));
 }
 
 TEST_CASE("undamped Hertz impact: lasts 2.87 (m*^2 / (R* E*^2 v))^(1/5) within 1 % and gives e = 1 within 1e-4")
@@ -145,8 +145,8 @@ TEST_CASE("undamped Hertz impact: lasts 2.87 (m*^2 / (R* E*^2 v))^(1/5) within 1
             const double e = impact(spheres("none"), wall, v, &t_c);
             const double m_star = wall ? sphereMass(r) : 0.5 * sphereMass(r), r_star = wall ? r : 0.5 * r;
             const double expected = 2.87 * std::pow(m_star * m_star / (r_star * eStar(wall) * eStar(wall) * v), 0.2);
-            CHECK(t_c == doctest::Approx(expected).epsilon(0.01));
-            CHECK(e == doctest::Approx(1.0).epsilon(1e-4));
+            CHECK(t_c == doctest::Approx(expected).epsilon(0.01).scale(0));
+            CHECK(e == doctest::Approx(1.0).epsilon(1e-4).scale(0));
         }
 }
 
@@ -158,7 +158,7 @@ TEST_CASE("damped Hertz impact: the restitution is the e given within 0.5 %, at 
                 CAPTURE(e);
                 CAPTURE(wall);
                 CAPTURE(v);
-                CHECK(impact(spheres("restitution", e), wall, v) == doctest::Approx(e).epsilon(0.005));
+                CHECK(impact(spheres("restitution", e), wall, v) == doctest::Approx(e).epsilon(0.005).scale(0));
             }
 }
 
@@ -226,7 +226,7 @@ TEST_CASE("a sphere resting on the floor sinks by Hertz's (m g / ((4/3) E* sqrt(
     World w(def, std::move(p), {{"floor", Vec2(-1, 0), Vec2(1, 0), {}}});
     w.advanceTo(0.1);
     const double d = std::pow(sphereMass(r) * 9.81 / (4.0 / 3.0 * eStar(true) * std::sqrt(r)), 2.0 / 3.0);
-    CHECK(r - w.particles().pos[0].y() == doctest::Approx(d).epsilon(1e-6));
+    CHECK(r - w.particles().pos[0].y() == doctest::Approx(d).epsilon(1e-6).scale(0));
 }
 
 TEST_CASE("a sphere rolls down an incline without slip at (5/7) g sin(theta) within 1 %")
@@ -241,8 +241,8 @@ TEST_CASE("a sphere rolls down an incline without slip at (5/7) g sin(theta) wit
     const double v0 = w.particles().vel[0].x();
     w.advanceTo(0.3);
     const double a = (w.particles().vel[0].x() - v0) / 0.25;
-    CHECK(a == doctest::Approx(5.0 / 7.0 * 9.81 * s).epsilon(0.01));
-    CHECK(-w.particles().omega[0] * r == doctest::Approx(w.particles().vel[0].x()).epsilon(1e-3));
+    CHECK(a == doctest::Approx(5.0 / 7.0 * 9.81 * s).epsilon(0.01).scale(0));
+    CHECK(-w.particles().omega[0] * r == doctest::Approx(w.particles().vel[0].x()).epsilon(1e-3).scale(0));
 }
 
 TEST_CASE("Hertz time step: Hertz's stiffness at the peak overlap of an impact at contact.impact_velocity")
@@ -257,12 +257,12 @@ TEST_CASE("Hertz time step: Hertz's stiffness at the peak overlap of an impact a
         const double d_max = std::pow(15 * ms * v * v / (16 * eStar(wall) * std::sqrt(rs)), 0.4);
         return 2 / std::sqrt(2 * eStar(wall) * std::sqrt(rs * d_max) / ms);
     };
-    CHECK(lim.normal_s == doctest::Approx(std::min(mode(false), mode(true))).epsilon(1e-12));
+    CHECK(lim.normal_s == doctest::Approx(std::min(mode(false), mode(true))).epsilon(1e-12).scale(0));
     CHECK(lim.governing.find("1 m/s impact") != std::string::npos);
     // The step goes as v^(-1/5).
     def.contact.impact_velocity_m_s = 32.0;
     const ContactLaw fast = resolveContactLaw(def.contact, def.material, def.wall_material);
-    CHECK(criticalTimeStep(fast, m, r, 0.4).critical_s == doctest::Approx(lim.critical_s / 2).epsilon(1e-12));
+    CHECK(criticalTimeStep(fast, m, r, 0.4).critical_s == doctest::Approx(lim.critical_s / 2).epsilon(1e-12).scale(0));
 }
 
 TEST_CASE("a sphere scenario: sensors one mean diameter thick by default; summary and check echo the body and laws")
@@ -270,7 +270,7 @@ TEST_CASE("a sphere scenario: sensors one mean diameter thick by default; summar
     const std::string path = writeTemp("[particles]\nbody = \"sphere\"\ncount = 50\n[contact]\nnormal = \"hertz\"\n"
                                        "tangential = \"mindlin\"\ndamping = \"restitution\"\nrestitution = 0.7\n");
     const ScenarioDef sc = loadScenario(path, {});
-    CHECK(sc.sensors.walls.thickness_m == doctest::Approx(2 * std::sqrt(meanSquaredRadius(sc.sizes))).epsilon(1e-15));
+    CHECK(sc.sensors.walls.thickness_m == doctest::Approx(2 * std::sqrt(meanSquaredRadius(sc.sizes))).epsilon(1e-15).scale(0));
     const nlohmann::json j = scenarioJson(sc);
     CHECK(j["particles"]["body"] == "sphere");
     CHECK(j["contact"]["normal"] == "hertz");
@@ -278,9 +278,9 @@ TEST_CASE("a sphere scenario: sensors one mean diameter thick by default; summar
     const World w(sc.world, scenarioParticles(sc), containerWalls(sc));
     const nlohmann::json d = derivedJson(sc, w);
     CHECK(d["body"] == "sphere");
-    CHECK(d["e_star_particle_pa"].get<double>() == doctest::Approx(eStar(false)).epsilon(1e-12));
-    CHECK(d["g_star_wall_pa"].get<double>() == doctest::Approx(gStar(true)).epsilon(1e-12));
-    CHECK(d["restitution_of_law"].get<double>() == doctest::Approx(0.7).epsilon(1e-12));
+    CHECK(d["e_star_particle_pa"].get<double>() == doctest::Approx(eStar(false)).epsilon(1e-12).scale(0));
+    CHECK(d["g_star_wall_pa"].get<double>() == doctest::Approx(gStar(true)).epsilon(1e-12).scale(0));
+    CHECK(d["restitution_of_law"].get<double>() == doctest::Approx(0.7).epsilon(1e-12).scale(0));
     CHECK_FALSE(d.contains("k_n_particle_n_m"));
     // A thickness given stays.
     const ScenarioDef given = loadScenario(path, {"sensors.thickness=\"1 m\""});

@@ -40,7 +40,7 @@ inline PointForce evaluateHertzPoint(const PointParams& p, const PointMotion& m,
 {
     const double a = m.contact_radius_m, root_a = std::sqrt(a);
     const double f_n = p.k_n * a * m.overlap_m + p.c_n * root_a * m.approach_m_s;
-    if (!p.friction) return {f_n, 0.0, false};
+    if (!p.friction) return PointForce{f_n, 0.0, false};
     TangentialParams t = p.tangential;
     t.k_t *= a;
     t.c_t *= root_a;

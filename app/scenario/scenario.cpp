@@ -104,9 +104,9 @@ void readMaterial(Section s, MaterialDef& m, WallMaterialDef& w)
 /// The unit a contact parameter declares, as the reader's dimension and its factor to the member.
 Dim contactDim(const ContactParameter& p, double& per_unit)
 {
-    const std::string unit = p.unit;
-    per_unit = unit == "deg" ? kDeg : 1.0;
-    return unit == "deg" ? Dim::angle : unit == "m/s" ? Dim::velocity : Dim::pressure;
+    per_unit = std::string(p.unit) == "deg" ? kDeg : 1.0;
+    if (std::string(p.unit) == "m/s") return Dim::velocity;
+    return std::string(p.unit) == "deg" ? Dim::angle : Dim::pressure;
 }
 
 /// Does the chosen sub-model read this key? If not, the reader says which choice it belongs to
