@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "contact_law/damping.h"
+#include "contact_law/hertz.h"
 #include "errors.h"
 
 namespace oh {
@@ -194,8 +195,14 @@ void World::initContact(Contact& c, bool wall) const
     const PairTable& t = law_.pairs;
     c.pair = uint16_t(wall ? t.wallPair(p_.material[c.i], walls_[c.j].material) : t.particlePair(p_.material[c.i], p_.material[c.j]));
     const PairLaw& pl = wall ? t.pw[c.pair] : t.pp[c.pair];
+    if (law_.normal == NormalModel::hertz) {
+        // C = 2 zeta sqrt(m* S) with S per metre of contact radius: the kernel multiplies by sqrt(a).
+        c.c_n = dashpotCoefficient(pl.zeta_n, m_eff, kHertzTangent * pl.e_star);
+        c.c_t = dashpotCoefficient(pl.zeta_t, m_eff, kMindlin * pl.g_star);
+        return;
+    }
     c.c_n = dashpotCoefficient(pl.zeta_n, m_eff, pl.k_n);
-    c.c_t = dashpotCoefficient(law_.zeta_t, m_eff, pl.kappa * pl.k_n);
+    c.c_t = dashpotCoefficient(pl.zeta_t, m_eff, pl.kappa * pl.k_n);
 }
 
 void World::step()
@@ -293,15 +300,19 @@ void World::findPairs()
 void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) const
 {
     const std::string with = other >= 0 ? fmt::format("particle {}", other) : fmt::format("wall '{}'", walls_[wall].name);
+    const PairLaw& pl = other >= 0 ? law_.pairs.pp[law_.pairs.particlePair(p_.material[i], p_.material[other])]
+                                   : law_.pairs.pw[law_.pairs.wallPair(p_.material[i], walls_[wall].material)];
+    // Hertz's tangent stiffness at this overlap: S_n = 2 E* sqrt(R* d).
+    const double k_n = law_.normal != NormalModel::hertz ? pl.k_n
+                       : kHertzTangent * pl.e_star *
+                             hertzContactRadius(effectiveRadius(p_.radius[i], other >= 0 ? p_.radius[other] : INFINITY), overlap);
     throw SimulationError(fmt::format(
         "blow-up at step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}) m overlaps {} by "
         "{:.3g} mm = {:.0f} % of the radius (limit {:.0f} %). Likely cause: the time step "
         "({:.3g} s, critical {:.3g} s) is too large for the stiffness (K_n = {:.3g} N/m), the "
         "material is too soft for the load, or a wall is driven into the packing too fast.",
         step_, time_s_, i, p_.pos[i].x(), p_.pos[i].y(), with, overlap * 1e3,
-        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s,
-        other >= 0 ? law_.pairs.pp[law_.pairs.particlePair(p_.material[i], p_.material[other])].k_n
-                   : law_.pairs.pw[law_.pairs.wallPair(p_.material[i], walls_[wall].material)].k_n));
+        100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s, k_n));
 }
 
 void World::rotationCap()

@@ -14,7 +14,9 @@ struct PairLaw {
     double kappa = 0;  ///< K_t / K_n
     double mu = 0;     ///< tan of the friction angle
     double zeta_n = 0; ///< normal damping ratio
+    double zeta_t = 0; ///< tangential damping ratio (hertz from a restitution: zeta_n's, LIGGGHTS)
     double mu_r = 0;   ///< rolling friction (Ai et al. types A and C)
+    double e_star = 0, g_star = 0; ///< effective moduli of the two materials, Pa (hertz, mindlin)
 };
 
 /// Particle-particle pairs pp[a n + b] (symmetric) and particle-wall pairs pw[particle n + wall],

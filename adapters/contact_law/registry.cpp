@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "contact_law/contact_law.h"
+#include "contact_law/hertz.h"
 #include "contact_law/restitution.h"
 #include "errors.h"
 
@@ -17,7 +18,8 @@ struct Entry {
 };
 
 const Entry<NormalModel> kNormal[] = {{"hertz_line", NormalModel::hertz_line},
-                                      {"hooke", NormalModel::hooke}};
+                                      {"hooke", NormalModel::hooke},
+                                      {"hertz", NormalModel::hertz}};
 const Entry<SlipReset> kSlip[] = {{"spring", SlipReset::spring},
                                   {"spring_dashpot", SlipReset::spring_dashpot}};
 const Entry<RollingModel> kRolling[] = {{"none", RollingModel::none},
@@ -26,7 +28,7 @@ const Entry<RollingModel> kRolling[] = {{"none", RollingModel::none},
                                         {"constant_torque", RollingModel::constant_torque},
                                         {"epsd", RollingModel::epsd}};
 const char* const kDamping[] = {"ratio", "restitution", "none"};
-const char* const kTangential[] = {"linear_history", "none"};
+const char* const kTangential[] = {"linear_history", "none", "mindlin"};
 
 template <class T, size_t N>
 std::vector<std::string> namesOf(const T (&table)[N])
@@ -71,9 +73,9 @@ const std::vector<std::string>& rollingModelNames() { static auto v = namesOf(kR
 const std::vector<ContactChoice>& contactChoices()
 {
     static const std::vector<ContactChoice> rows = {
-        {"normal", &ContactLawDef::normal, normalModelNames, "normal spring: hertz_line K_n = (pi/4) E*, or hooke K_n given"},
+        {"normal", &ContactLawDef::normal, normalModelNames, "normal spring: hertz_line K_n = (pi/4) E*, hooke K_n given, or hertz (spheres) F_n = (4/3) E* sqrt(R*) d^1.5"},
         {"damping", &ContactLawDef::damping, dampingModelNames, "dashpots: a ratio of critical, from a restitution, or none"},
-        {"tangential", &ContactLawDef::tangential, tangentialModelNames, "linear_history (spring, dashpot, Coulomb slider) or none"},
+        {"tangential", &ContactLawDef::tangential, tangentialModelNames, "linear_history (spring, dashpot, Coulomb slider), mindlin (with hertz: k_t = 8 G* sqrt(R* d)), or none"},
         {"slip_reset", &ContactLawDef::slip_reset, slipResetNames, "while sliding: the spring alone, or spring + dashpot, carry mu F_n"},
         {"rolling", &ContactLawDef::rolling, rollingModelNames, "the paper's cap (reduced or literal reading), Ai et al. type A or C, or none"},
     };
@@ -86,9 +88,9 @@ const std::vector<ContactParameter>& contactParameters()
     static const std::vector<ContactParameter> rows = {
         {"normal_stiffness", "Pa", 1e-6, 1e15, "> 0 (N/m per metre of thickness, i.e. Pa)", "normal = hooke",
          "K_n, particle-particle and particle-wall", nullptr, &ContactLawDef::normal_stiffness_n_m},
-        {"damping_ratio", "", 0, 1e3, "[0, 1000]", "damping = ratio", "zeta of critical, normal dashpot", &ContactLawDef::damping_ratio},
+        {"damping_ratio", "", 0, 1e3, "[0, 1000]", "damping = ratio", "zeta of critical, normal dashpot (hertz: of the tangent stiffness 2 E* sqrt(R* d))", &ContactLawDef::damping_ratio},
         {"restitution", "", 1e-6, 1, "[1e-6, 1]", "damping = restitution",
-         "e of a head-on impact; zeta from the clamped law's e(zeta)", &ContactLawDef::restitution},
+         "e of a head-on impact; zeta from the clamped law's e(zeta) (hertz: LIGGGHTS's beta form, both dashpots)", &ContactLawDef::restitution},
         {"tangential_damping_ratio", "", 0, 1e3, "[0, 1000]", "", "zeta_t of critical, tangential dashpot (from the translational m_eff)",
          &ContactLawDef::tangential_damping_ratio},
         {"stiffness_ratio", "", 1e-6, 10, "[1e-6, 10]; absent: Mindlin's 2(1-nu)/(2-nu)", "tangential = linear_history",
@@ -104,6 +106,9 @@ const std::vector<ContactParameter>& contactParameters()
         {"rolling_limit_damping", "", 0, 1, "[0, 1]", "rolling = epsd",
          "f of Ai et al. eq. 25: the share of the dashpot kept at full mobilisation (0: off, as Lethe)",
          &ContactLawDef::rolling_limit_damping},
+        {"impact_velocity", "m/s", 1e-6, 1e4, "1e-6 to 1e4 m/s", "normal = hertz",
+         "the largest expected impact speed: the time step takes Hertz's stiffness at its peak overlap",
+         &ContactLawDef::impact_velocity_m_s},
     };
     return rows;
 }
@@ -122,6 +127,20 @@ void validate(const ContactLawDef& def)
 }
 
 double frictionCoefficient(double deg) { return std::tan(deg * M_PI / 180.0); }
+
+/// Hertz goes with Mindlin (or no friction), and Mindlin's k_t needs Hertz's contact radius; the
+/// epsd rolling spring is k_n-proportional, which Hertz does not have as a constant.
+void requireHertzPartners(const ContactLawDef& def, bool hertz)
+{
+    if (hertz && def.tangential == "linear_history")
+        throw InputError("contact.tangential = \"linear_history\": not with normal = \"hertz\" (allowed: mindlin, none)");
+    if (!hertz && def.tangential == "mindlin")
+        throw InputError(fmt::format("contact.tangential = \"mindlin\": needs normal = \"hertz\" (normal is \"{}\"; "
+                                     "allowed with it: linear_history, none)", def.normal));
+    if (hertz && def.rolling == "epsd")
+        throw InputError("contact.rolling = \"epsd\": not with normal = \"hertz\" yet (its spring is 2.25 K_n mu_r^2 R_r^2 "
+                         "with a constant K_n; allowed: none, paper_reduced, paper_literal, constant_torque)");
+}
 
 } // namespace
 
@@ -143,17 +162,25 @@ PairLaw mixPair(const ContactLawDef& def, const ContactLaw& law, const NamedMate
     const auto pick = [&](std::optional<double> MaterialPairDef::*pair, std::optional<double> NamedMaterial::*mat, double fallback) {
         return given && given->*pair ? *(given->*pair) : smallerOf(a.*mat, b.*mat, fallback);
     };
+    const bool hertz = law.normal == NormalModel::hertz;
     PairLaw out;
-    out.k_n = law.normal == NormalModel::hooke
-                  ? *def.normal_stiffness_n_m
-                  : hertzLineStiffness(effectiveModulus(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio));
-    out.kappa = def.stiffness_ratio ? *def.stiffness_ratio
-                                    : mindlinRatio(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
+    out.e_star = effectiveModulus(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
+    if (hertz) out.g_star = effectiveShearModulus(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
+    // hertz: k_n and kappa stay 0, the springs grow with the overlap (hertz.h).
+    if (!hertz) {
+        out.k_n = law.normal == NormalModel::hooke ? *def.normal_stiffness_n_m : hertzLineStiffness(out.e_star);
+        out.kappa = def.stiffness_ratio ? *def.stiffness_ratio
+                                        : mindlinRatio(ma.youngs_modulus_pa, ma.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
+    }
     out.mu = frictionCoefficient(pick(&MaterialPairDef::friction_deg, &NamedMaterial::friction_deg,
                                       wall ? def.friction_wall_deg : def.friction_particle_deg));
     if (def.damping == "ratio") out.zeta_n = def.damping_ratio;
-    else if (def.damping == "restitution")
-        out.zeta_n = dampingRatioForRestitution(pick(&MaterialPairDef::restitution, &NamedMaterial::restitution, def.restitution));
+    else if (def.damping == "restitution") {
+        const double e = pick(&MaterialPairDef::restitution, &NamedMaterial::restitution, def.restitution);
+        out.zeta_n = hertz ? hertzDampingRatio(e) : dampingRatioForRestitution(e);
+    }
+    // Hertz from a restitution: the tangential dashpot is the normal one's analogue (LIGGGHTS).
+    out.zeta_t = hertz && def.damping == "restitution" ? out.zeta_n : law.zeta_t;
     out.mu_r = pick(&MaterialPairDef::rolling_friction, &NamedMaterial::rolling_friction, def.rolling_friction);
     return out;
 }
@@ -188,10 +215,12 @@ ContactLaw resolveContactLawWithMaterials(const ContactLawDef& def, const std::v
     }
     if (def.damping != "ratio" && def.damping != "restitution" && def.damping != "none")
         unknown("damping", def.damping, dampingModelNames());
+    const bool hertz = law.normal == NormalModel::hertz;
+    requireHertzPartners(def, hertz);
     law.zeta_t = def.damping == "none" ? 0.0 : def.tangential_damping_ratio;
 
     if (def.tangential == "none") law.friction = false;
-    else if (def.tangential != "linear_history") unknown("tangential", def.tangential, tangentialModelNames());
+    else if (def.tangential != "linear_history" && def.tangential != "mindlin") unknown("tangential", def.tangential, tangentialModelNames());
     law.reset = lookup(kSlip, "slip_reset", def.slip_reset);
     law.rolling = lookup(kRolling, "rolling", def.rolling);
     law.alpha = def.rolling_limit_mgr;
@@ -214,8 +243,13 @@ ContactLaw resolveContactLawWithMaterials(const ContactLawDef& def, const std::v
     law.k_n_pp = pp.k_n, law.k_n_pw = pw.k_n;
     law.kappa = pp.kappa;
     law.mu_pp = pp.mu, law.mu_pw = pw.mu;
-    law.zeta_n = pp.zeta_n;
+    law.zeta_n = pp.zeta_n, law.zeta_t = pp.zeta_t;
     law.mu_r = pp.mu_r;
+    if (hertz) {
+        law.e_star_pp = pp.e_star, law.e_star_pw = pw.e_star;
+        law.g_star_pp = pp.g_star, law.g_star_pw = pw.g_star;
+        law.impact_velocity_m_s = def.impact_velocity_m_s;
+    }
     return law;
 }
 

@@ -237,7 +237,7 @@ Particles scenarioParticles(const ScenarioDef& s)
         const double density = materials[material].def.density_kg_m3;
         const PolygonShape* unit = shapes.empty() ? nullptr : &shapes[p.size()];
         if (!unit || unit->count == 0) {
-            p.addDisc(sites.pos[i], r_equiv, density);
+            p.addDisc(sites.pos[i], r_equiv, density, bodyOf(s.shapes));
         } else {
             PolygonShape shape = *unit;
             for (int k = 0; k < shape.count; ++k) shape.v[k] *= r_equiv;
