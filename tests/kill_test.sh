@@ -11,7 +11,7 @@ echo "kill_test: KILL_TEST_SEED=$RANDOM"
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 scenario="$src/scenarios/tutorial/small_box.toml"
-sets=(--set particles.count=100 --set 'expect=[]' --set 'output.checkpoint_every="0.02 s"' --set 'output.frame_every="0.05 s"' --quiet)
+sets=(--set particles.count=100 --set 'expect=[]' --set 'output.checkpoint_every="0.02 s"' --set 'output.frame_every="0.05 s"' --set output.energy=true --quiet)
 
 # Whole files: JSON parses, CSV rows have the header's column count, VTK XML is closed, the
 # scenario copy is read by `check`; temporaries are named NAME.tmp.DIGITS.

@@ -40,7 +40,7 @@ int runTo(const fs::path& dir, double stop_at, const std::vector<std::string>& s
 TEST_CASE("a run leaves its files, and its summary closes the force balance")
 {
     const fs::path dir = freshDir("orehold_run_files");
-    REQUIRE(runTo(dir, INFINITY, {"output.pictures=true"}) == 0);
+    REQUIRE(runTo(dir, INFINITY, {"output.pictures=true", "output.energy=true"}) == 0);
     for (const char* f : {"summary.json", "walls.csv", "series.csv", "surface.csv", "particles.csv", "final_particles.vtp",
                           "final_contacts.vtp", "particles.pvd", "frames/frame_00000_particles.vtp", "final.png",
                           "pressure.png", "pressure.svg", "series.png", "index.html", "run.js", "frames/index.js"})

@@ -34,7 +34,7 @@ const std::vector<std::string>& resultKeys()
         "rule", "cargo", "trim", "pour",  // rule: boxes and holds; pour: fill = pour only
         "shift_onset_deg", "shift_onset_s", "shift_moved_fraction", "shift_displacement_limit_m",
         "shift_criterion",   // shift_*: with [shift] detect = true
-        "energy"};           // output.energy = true (the default)
+        "energy"};           // with output.energy = true
     return keys;
 }
 

@@ -101,7 +101,7 @@ struct OutputDef {
     double checkpoint_every_s = 0;   ///< simulated seconds between checkpoints; 0: only on a signal
     int progress_every_s = 5;        ///< wall seconds between plain progress lines (not a tty)
     double surface_bin_m = 0;        ///< surface profile bin width; 0: two largest diameters
-    bool energy = true;              ///< keep the energy balance (WorldDef::energy_balance)
+    bool energy = false;             ///< keep the energy balance (WorldDef::energy_balance); it costs about a third of the speed
 };
 
 /// [rules]: the class rules' dry-bulk pressure written beside the DEM's (app/rules/dry_bulk.h).
