@@ -186,7 +186,7 @@ def write_report(out_dir, rows, seeds, base):
     lines = [
         "# Plate loads in a rolling hold",
         "",
-        f"Written by `tools/roll_study.py` from the runs under `{out_dir}`. Base scenario: `{os.path.relpath(base, ROOT)}` "
+        f"Written by `tools/roll_study.py` from the runs under `{os.path.relpath(out_dir, ROOT)}`. Base scenario: `{os.path.relpath(base, ROOT)}` "
         f"(a Capesize hold section at 1:100, about 790 discs). Roll in the hold frame about the rule's roll axis "
         f"({ROLL_AXIS_MM / 10:g} m above the base line at full scale), Froude-scaled: periods below are full scale "
         f"(model scale x {math.sqrt(SCALE):g}). Each run fades the roll in over one period, rolls three periods at full "
@@ -216,6 +216,20 @@ def write_report(out_dir, rows, seeds, base):
                 f"{fmt_mse([x['amplitude_1_n_m'] for x in p], 1)} | {fmt_mse(unwrap_about_mean([x['lag_deg'] for x in p]))} | "
                 f"{fmt_mse(ratio, 3)} | {fmt_mse([x['amplitude_2_n_m'] for x in p], 1)} | "
                 f"{fmt_mse([x['peak_n_m'] for x in p])} | {fmt_mse([x['after_n_m'] for x in p], 1)} |")
+        lines.append("")
+    if "inner_bottom" in rows[0][2]["plates"]:
+        # If the floor carries the cargo's weight component g cos(roll), roll = A sin(w t) makes
+        # its load static (1 - A^2/4 + (A^2/4) cos(2 w t)) to order A^2: a second harmonic of
+        # static A^2 / 4.
+        lines += ["## The inner bottom against g cos(roll)", "",
+                  "If the inner bottom carried the weight component g cos(roll), a roll A sin(w t) would give it a "
+                  "second harmonic of static x A^2 / 4 (A in rad, to order A^2).", "",
+                  "| roll (deg) | period (s) | amplitude 2 (N/m) | static x A^2 / 4 | ratio |", "| --- | --- | --- | --- | --- |"]
+        for a, t, agg, per_run in rows:
+            p = [r["plates"]["inner_bottom"] for r in per_run]
+            q = [x["static_n_m"] * math.radians(a) ** 2 / 4 for x in p]
+            lines.append(f"| {a:g} | {t:g} | {fmt_mse([x['amplitude_2_n_m'] for x in p], 1)} | {fmt_mse(q, 1)} | "
+                         f"{fmt_mse([x['amplitude_2_n_m'] / y for x, y in zip(p, q)], 2)} |")
         lines.append("")
     lines += ["## Cargo shift", "", "| roll (deg) | period (s) | COM shift across (mm) | seeds |", "| --- | --- | --- | --- |"]
     for a, t, agg, per_run in rows:
