@@ -8,20 +8,13 @@
 
 #include "errors.h"
 #include "scenario/scenario.h"
+#include "temp_scenario.h"
 
 using namespace oh;
 
 namespace {
 
-std::string writeTemp(const std::string& text)
-{
-    char name[] = "/tmp/orehold_expect_XXXXXX.toml";
-    const int fd = mkstemps(name, 5);
-    REQUIRE(fd >= 0);
-    close(fd);
-    std::ofstream(name) << "[particles]\ncount = 50\n" << text;
-    return name;
-}
+std::string writeTemp(const std::string& text) { return writeTempScenario("[particles]\ncount = 50\n" + text); }
 
 std::string errorOf(const std::string& text)
 {

@@ -11,6 +11,7 @@
 #include "errors.h"
 #include "scenario/materials_report.h"
 #include "scenario/scenario.h"
+#include "temp_scenario.h"
 #include "scenes.h"
 #include "world_state.h"
 
@@ -142,16 +143,6 @@ TEST_CASE("a block-like disc slides on walls of two materials, each decelerating
 
 namespace {
 
-std::string writeScenario(const std::string& body)
-{
-    char path[] = "/tmp/orehold_materials_XXXXXX.toml";
-    const int fd = mkstemps(path, 5);
-    REQUIRE(fd >= 0);
-    close(fd);
-    std::ofstream(path) << body;
-    return path;
-}
-
 const char* kTwoCargoes = R"(
 seed = 3
 [materials.ore]
@@ -192,7 +183,7 @@ left = "ore"
 
 TEST_CASE("a scenario with two families and wall materials reads, builds and steps, each family with its radii and density")
 {
-    const std::string path = writeScenario(kTwoCargoes);
+    const std::string path = writeTempScenario(kTwoCargoes);
     const ScenarioDef sc = loadScenario(path, {});
     std::remove(path.c_str());
     REQUIRE(sc.families.size() == 2);

@@ -10,6 +10,7 @@
 
 #include "errors.h"
 #include "scenario/scenario.h"
+#include "temp_scenario.h"
 
 using namespace oh;
 
@@ -203,16 +204,6 @@ const BadCase kBad[] = {
      "time_step.value = 0.001 s is unstable: the critical step is"},
 };
 
-std::string writeTemp(const std::string& text)
-{
-    char name[] = "/tmp/orehold_bad_XXXXXX.toml";
-    const int fd = mkstemps(name, 5);
-    REQUIRE(fd >= 0);
-    close(fd);
-    std::ofstream(name) << text;
-    return name;
-}
-
 std::string errorOf(const std::string& path, const std::vector<std::string>& sets = {})
 {
     try {
@@ -229,7 +220,7 @@ TEST_CASE("a table of bad scenario files: each error names the file, the key and
 {
     // Each file differs from the defaults (the paper's box) by its bad key alone.
     for (const BadCase& c : kBad) {
-        const std::string path = writeTemp(c.toml);
+        const std::string path = writeTempScenario(c.toml);
         const std::string msg = errorOf(path);
         INFO("file:\n" << std::string(c.toml) << "message: " << msg);
         CHECK(msg.rfind(path, 0) == 0);  // starts with the file name
@@ -241,7 +232,7 @@ TEST_CASE("a table of bad scenario files: each error names the file, the key and
 
 TEST_CASE("--set overrides are checked like the file, and named as such")
 {
-    const std::string path = writeTemp("[particles]\ncount = 50\n");
+    const std::string path = writeTempScenario("[particles]\ncount = 50\n");
     CHECK(errorOf(path, {"contact.friction_particle=\"95 deg\""}).find("(--set): contact.friction_particle") != std::string::npos);
     CHECK(errorOf(path, {"contact.friction_particle=20 deg"}).find("is not TOML") != std::string::npos);
     CHECK(errorOf(path, {"nokey"}).find("expected key=value") != std::string::npos);
@@ -266,8 +257,8 @@ TEST_CASE("the shipped scenario files load")
 
 TEST_CASE("a bad key in a base file is named at its line in that file")
 {
-    const std::string base = writeTemp("[particles]\ncount = 50\n[contact]\nrolling_limit = -1\n");
-    const std::string derived = writeTemp("base = \"" + std::filesystem::path(base).filename().string() + "\"\ntitle = \"d\"\n");
+    const std::string base = writeTempScenario("[particles]\ncount = 50\n[contact]\nrolling_limit = -1\n");
+    const std::string derived = writeTempScenario("base = \"" + std::filesystem::path(base).filename().string() + "\"\ntitle = \"d\"\n");
     const std::string msg = errorOf(derived);
     CHECK(msg.rfind(base + ":4: contact.rolling_limit", 0) == 0);
     std::remove(base.c_str());

@@ -11,6 +11,7 @@
 
 #include "run/derived.h"
 #include "scenario/scenario.h"
+#include "temp_scenario.h"
 #include "time_step.h"
 #include "world.h"
 
@@ -111,15 +112,6 @@ struct SphereRig {
 
 bool near(double a, double b) { return std::abs(a - b) <= 1e-10 * std::max(std::abs(a), std::abs(b)); }
 
-std::string writeTemp(const std::string& text)
-{
-    char name[] = "/tmp/orehold_sphere_XXXXXX.toml";
-    const int fd = mkstemps(name, 5);
-    REQUIRE(fd >= 0);
-    close(fd);
-    std::ofstream(name) << text;
-    return name;
-}
 
 } // namespace
 
@@ -267,7 +259,7 @@ TEST_CASE("Hertz time step: Hertz's stiffness at the peak overlap of an impact a
 
 TEST_CASE("a sphere scenario: sensors one mean diameter thick by default; summary and check echo the body and laws")
 {
-    const std::string path = writeTemp("[particles]\nbody = \"sphere\"\ncount = 50\n[contact]\nnormal = \"hertz\"\n"
+    const std::string path = writeTempScenario("[particles]\nbody = \"sphere\"\ncount = 50\n[contact]\nnormal = \"hertz\"\n"
                                        "tangential = \"mindlin\"\ndamping = \"restitution\"\nrestitution = 0.7\n");
     const ScenarioDef sc = loadScenario(path, {});
     CHECK(sc.sensors.walls.thickness_m == doctest::Approx(2 * std::sqrt(meanSquaredRadius(sc.sizes))).epsilon(1e-15).scale(0));
