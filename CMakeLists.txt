@@ -237,7 +237,9 @@ if(OREHOLD_BUILD_TESTS)
   add_test(NAME page_in_browser
            COMMAND ${OREHOLD_PLOT_PYTHON} ${PROJECT_SOURCE_DIR}/tests/page_test.py $<TARGET_FILE:orehold>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/page_test)
-  set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Labelled slow: its runs take minutes under the sanitizers (tools/sanitize leaves it out; the
+  # server's code is in the sanitized suite through test_file_server.cpp).
+  set_tests_properties(page_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS slow)
   add_test(NAME runs_index COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/runs_index_test.py ${PROJECT_SOURCE_DIR}
                                    ${CMAKE_BINARY_DIR}/runs_index_test)
   orehold_python_with(OREHOLD_NUMPY_PYTHON numpy)

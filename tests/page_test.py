@@ -166,7 +166,7 @@ def served(binary, source, work):
         check(0 <= shown < count, f"it shows frame {shown} (#frame=0, then the newest as they come)")
         screenshot(base + "#frame=0", os.path.join(work, "served.png"), work)
         check(proc.poll() is None, "the run was still going after the screenshot")
-        check(proc.wait(timeout=120) == 0, "the served run ends normally")
+        check(proc.wait(timeout=240) == 0, "the served run ends normally")
     finally:
         if proc.poll() is None:
             proc.kill()
