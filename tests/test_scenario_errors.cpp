@@ -34,6 +34,8 @@ const BadCase kBad[] = {
     {"[contact]\ndamping_ratio = \"1\"\n", "contact.damping_ratio: expected a plain number"},
     {"[contact]\nslip_reset = 3\n", "contact.slip_reset: expected a string"},
     {"[output]\nenergy = 1\n", ":2: output.energy: expected true or false"},
+    {"[particles]\nbody = \"sphere\"\n[contact]\nnormal = \"hertz\"\ntangential = \"mindlin\"\n[output]\nenergy = true\n",
+     "output.energy = true: not with contact.normal = \"hertz\" yet"},
     {"[contact]\nrolling_friction = 0.2\n",
      ":2: contact.rolling_friction: valid only with rolling = \"constant_torque\" or \"epsd\""},
     {"[contact]\nnormal = \"hooke\"\n", "contact.normal_stiffness: required with normal = \"hooke\""},
