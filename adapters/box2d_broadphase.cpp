@@ -48,6 +48,28 @@ bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2
     return tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
 }
 
+bool Box2dBroadphase::leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const
+{
+    // b2DynamicTree::MoveProxy's decision in 2.4.1, in its own float operations, so that the two
+    // never disagree: the tight box must lie in the tree's fat box, and the fat box must not have
+    // grown beyond the new one by more than 4 margins (a body that moved fast and stopped).
+    const b2AABB aabb = toBox2d(scale_, lo, hi);
+    const b2Vec2 r(b2_aabbExtension, b2_aabbExtension);
+    b2AABB fat;
+    fat.lowerBound = aabb.lowerBound - r;
+    fat.upperBound = aabb.upperBound + r;
+    const b2Vec2 d = b2_aabbMultiplier * b2Vec2(static_cast<float>(displacement.x() * scale_),
+                                                static_cast<float>(displacement.y() * scale_));
+    (d.x < 0.0f ? fat.lowerBound.x : fat.upperBound.x) += d.x;
+    (d.y < 0.0f ? fat.lowerBound.y : fat.upperBound.y) += d.y;
+    const b2AABB& tree = tree_->GetFatAABB(proxy);
+    if (!tree.Contains(aabb)) return true;
+    b2AABB huge;
+    huge.lowerBound = fat.lowerBound - 4.0f * r;
+    huge.upperBound = fat.upperBound + 4.0f * r;
+    return !huge.Contains(tree);
+}
+
 void Box2dBroadphase::queryOverlaps(int proxy, OverlapFn fn, void* context) const
 {
     struct Query {

@@ -42,6 +42,9 @@ public:
     int add(BodyRef body, const Vec2& lo, const Vec2& hi);
     /// Updates the body's box; true when the tree reinserted it (it left its fat AABB).
     bool move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement);
+    /// Whether move() with these arguments would reinsert the body: Box2D's own test, read only,
+    /// so that every body can be tested on all threads and only those that left are moved.
+    bool leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const;
     void remove(int proxy);
     /// Points a proxy at another body (the particles were renumbered); the tree is unchanged.
     void setBody(int proxy, BodyRef body) { body_[size_t(proxy)] = body; }

@@ -97,7 +97,8 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
             const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
             if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) continue;
-            list[out++] = c;
+            if (out != k) list[out] = c;  // a 112-byte record: not copied onto itself
+            ++out;
         }
         changed |= out != list.size();
         list.resize(out);

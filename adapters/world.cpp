@@ -295,12 +295,23 @@ void World::findPairs()
 {
     bool any = false;
     for (uint8_t m : wall_moved_) any |= m != 0;
-    for (size_t i = 0; i < p_.size(); ++i) {
+    // Which particles left their fat boxes: a read-only test on all threads. Then the tree takes
+    // them one at a time in index order, as when every particle went through move().
+    const int64_t n = int64_t(p_.size());
+    int left = 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel()) reduction(| : left)
+    for (int64_t i = 0; i < n; ++i) {
         const Vec2 r(p_.radius[i], p_.radius[i]);
-        const bool moved = broadphase_.move(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
-        particle_moved_[i] = moved;
-        any |= moved;
+        particle_moved_[i] = broadphase_.leaves(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
+        left |= particle_moved_[i];
     }
+    if (left)
+        for (size_t i = 0; i < p_.size(); ++i) {
+            if (!particle_moved_[i]) continue;
+            const Vec2 r(p_.radius[i], p_.radius[i]);
+            particle_moved_[i] = broadphase_.move(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
+            any |= particle_moved_[i] != 0;
+        }
     if (!any) return;
     incidence_dirty_ |= contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
                                          [this](Contact& c, bool wall) { initContact(c, wall); });

@@ -166,9 +166,11 @@ private:
     /// Contact u's bodies parted: its springs reset.
     void apart(Contact& c, size_t u)
     {
-        c.touching = c.sliding = false;
-        c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
-        c.points = 0;
+        if (c.touching) {  // a contact apart since its last touch holds zeros already: not rewritten
+            c.touching = c.sliding = false;
+            c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
+            c.points = 0;
+        }
         if (threads_ > 1) results_[u] = ContactResult{};
         if (energy_on_) contact_energy_[u] = ContactEnergy{};
     }
