@@ -159,6 +159,7 @@ if(OREHOLD_BUILD_TESTS)
   add_executable(orehold_tests
     tests/main.cpp
     tests/test_box.cpp
+    tests/test_broadphase.cpp
     tests/test_checkpoint.cpp
     tests/test_contact_law.cpp
     tests/test_lammps_export.cpp
