@@ -26,9 +26,10 @@ struct ClipVertex {
 
 /// The largest over a's faces of the smallest distance of b's vertices in front of that face,
 /// and the face (the first one on a tie); it stops at the first positive one, a separating axis.
-/// b's centroid is inside b, at least b's inradius behind its nearest vertex along any
-/// direction: a face with the centroid no further in front than the best so far cannot win,
-/// and is skipped. The face with the centroid furthest in front goes first.
+/// b's nearest vertex along any direction lies at least b's inradius behind b's centroid: a face
+/// whose centroid distance less that inradius is below the best so far cannot win, and is
+/// skipped (a thousandth of the inradius is kept as margin, far above rounding, so the skip
+/// never changes the answer). The face with the centroid furthest in front goes first.
 double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
 {
     double bound[kMaxPolygonVertices];
@@ -39,9 +40,10 @@ double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
     }
     double best = -std::numeric_limits<double>::infinity();
     face = first;
+    const double behind = 0.999 * b.inradius;
     for (int k = 0; k < a.count; ++k) {
         const int i = first + k < a.count ? first + k : first + k - a.count;
-        if (bound[i] < best) continue;
+        if (bound[i] - behind < best) continue;
         double s = std::numeric_limits<double>::infinity();
         for (int j = 0; j < b.count; ++j) s = std::min(s, a.n[i].dot(b.v[j] - a.v[i]));
         if (s > best || (s == best && i < face)) best = s, face = i;
@@ -66,15 +68,30 @@ int clipToLine(ClipVertex out[2], const ClipVertex in[2], const Vec2& n, double 
     return count;
 }
 
+/// Whether a's face k has every vertex of b in front of it.
+bool separates(const ConvexOutline& a, const ConvexOutline& b, int k)
+{
+    if (k >= a.count) return false;
+    for (int j = 0; j < b.count; ++j)
+        if (a.n[k].dot(b.v[j] - a.v[k]) <= 0.0) return false;  // this vertex is behind the face
+    return true;
+}
+
 } // namespace
 
-ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m)
+ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis)
 {
     ManifoldContact out;
+    if (axis && *axis > 0) {
+        const int k = *axis - 1;
+        if (k < kMaxPolygonVertices ? separates(a, b, k) : separates(b, a, k - kMaxPolygonVertices)) return out;
+    }
     int face_a = 0, face_b = 0;
     const double sep_a = maxSeparation(a, b, face_a);
+    if (axis) *axis = sep_a > 0.0 ? uint8_t(1 + face_a) : 0;
     if (sep_a > 0.0) return out;
     const double sep_b = maxSeparation(b, a, face_b);
+    if (axis && sep_b > 0.0) *axis = uint8_t(1 + kMaxPolygonVertices + face_b);
     if (sep_b > 0.0) return out;
     const bool flip = sep_b > sep_a + tol_m;
     const ConvexOutline& ref = flip ? b : a;

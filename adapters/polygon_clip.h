@@ -15,12 +15,17 @@ struct ConvexOutline {
     const Vec2* v = nullptr;
     const Vec2* n = nullptr;
     Vec2 centre = Vec2::Zero();
+    double inradius = 0; ///< m, from the centre to the nearest face (0 is allowed: a weaker bound)
 };
 
 /// The contact of a and b in their frame: normal from a to b, overlaps and the middles of the
 /// overlap, and Box2D's feature keys (the same keys, so a tangential spring keeps its point).
 /// tol_m: how much deeper b's best axis must be before its face is taken as the reference
 /// (Box2D's 0.1 linear slop), so that the reference does not flip between near ties.
-ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m);
+/// axis (may be null): the pair's last separating face, 0 for none, 1 + k for a's face k, 1 +
+/// kMaxPolygonVertices + k for b's. It is tried first and updated: a pair that stays apart is
+/// then most often rejected by one face. Any face that separates means no contact, so the answer
+/// is the same with or without it.
+ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis = nullptr);
 
 } // namespace oh

@@ -54,6 +54,7 @@ struct Outline {
     Vec2 centre = Vec2::Zero();
     double radius = 0;
     const Pose* pose = nullptr;
+    double inradius = 0;  ///< polygons: centroid to nearest face, m
 };
 
 /// The face of `ref` whose outward normal is closest to n, as (first vertex, unit normal).
@@ -139,6 +140,7 @@ ManifoldContact fromManifold(const b2Manifold& m, const b2Transform& xa, const O
 struct Box2dPolygons::Table {
     std::vector<b2PolygonShape> shapes;
     std::vector<std::array<Vec2, kMaxPolygonVertices>> normals;  ///< per shape, body frame, unit
+    std::vector<double> inradius;  ///< per shape: centroid to nearest face, m
     std::vector<Pose> poses;  ///< per particle (empty without polygons); a disc's entry unused
 };
 
@@ -152,6 +154,9 @@ Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(st
             n[size_t(k)] = Vec2(e.y(), -e.x()).normalized();
         }
         table_->normals.push_back(n);
+        double in = INFINITY;
+        for (int k = 0; k < shape.count; ++k) in = std::min(in, n[size_t(k)].dot(shape.v[k]));
+        table_->inradius.push_back(in);
     }
     if (!p.shapes.empty()) table_->poses.resize(p.size());
     for (size_t i = 0; i < p.size(); ++i) turn(p, i);
@@ -183,6 +188,7 @@ Outline outlineOf(const Particles& p, int i, const Vec2& origin, const Box2dPoly
         return o;
     }
     o.pose = &t.poses[size_t(i)];
+    o.inradius = t.inradius[size_t(p.shape[i])];
     o.count = o.pose->count;
     for (int k = 0; k < o.count; ++k) o.v[k] = o.centre + o.pose->turned[k];
     return o;
@@ -197,7 +203,7 @@ b2Transform transformOf(const Particles& p, int i, const Vec2& pos_rel, double s
 
 } // namespace
 
-ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons)
+ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons, uint8_t* axis)
 {
     const double s = polygons.unitsPerMetre();
     const Box2dPolygons::Table& t = polygons.table();
@@ -208,8 +214,9 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPo
     if (!p.isDisc(i) && !p.isDisc(j)) {
         const Outline a = outlineOf(p, i, origin, t), b = outlineOf(p, j, origin, t);
         // Box2D's tolerance for the reference face, in metres.
-        ManifoldContact out = collidePolygons({a.count, a.v, a.pose->normal, a.centre}, {b.count, b.v, b.pose->normal, b.centre},
-                                             0.1 * b2_linearSlop / s);
+        ManifoldContact out = collidePolygons({a.count, a.v, a.pose->normal, a.centre, a.inradius},
+                                              {b.count, b.v, b.pose->normal, b.centre, b.inradius},
+                                             0.1 * b2_linearSlop / s, axis);
         for (int k = 0; k < out.count; ++k) out.point[k] += origin;
         return out;
     }

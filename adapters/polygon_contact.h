@@ -43,7 +43,7 @@ private:
 };
 
 /// Polygon or disc i against polygon or disc j (at least one a polygon).
-ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons);
+ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPolygons& polygons, uint8_t* axis = nullptr);
 
 /// The segment [a, b] against polygon j.
 ManifoldContact segmentPolygonManifold(const Vec2& a, const Vec2& b, const Particles& p, int j,

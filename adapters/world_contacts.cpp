@@ -149,7 +149,7 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
     const WallState* w = wall ? &wall_state_[c.j] : nullptr;
     const int first = wall ? -1 : c.i, second = wall ? c.i : c.j;
     const double r_min = wall ? p_.radius[second] : std::min(p_.radius[first], p_.radius[second]);
-    const ManifoldContact m = wall ? segmentPolygonManifold(w->a, w->b, p_, c.i, *polygons_) : particleManifold(p_, c.i, c.j, *polygons_);
+    const ManifoldContact m = wall ? segmentPolygonManifold(w->a, w->b, p_, c.i, *polygons_) : particleManifold(p_, c.i, c.j, *polygons_, &c.axis);
     if (m.count == 0) {
         apart(c, u);
         return 0;

@@ -1,9 +1,11 @@
 // collidePolygons (adapters/polygon_clip.h), the polygon-polygon contact in double, against
 // closed forms: squares face on face (two points), a corner into a face (one point, either body's
-// face the reference), touching, apart; feature keys kept while the pair slides.
+// face the reference), touching, apart; feature keys kept while the pair slides. The two speed-ups
+// (the cached separating face, the inradius bound) must never change an answer.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "polygon_clip.h"
 
@@ -98,4 +100,65 @@ TEST_CASE("collidePolygons: the feature keys stay while the pair slides along th
     REQUIRE(m0.count == 2);
     REQUIRE(m1.count == 2);
     for (int k = 0; k < 2; ++k) CHECK(m0.feature[k] == m1.feature[k]);
+}
+
+namespace {
+
+/// A w x h rectangle centred at `centre`, turned by `angle` (long thin ones make the centroid a
+/// poor guide to the best face, which is where a wrong bound would show).
+struct Rect {
+    Vec2 v[4], n[4], c;
+    double inradius;
+    Rect(const Vec2& centre, double w, double h, double angle) : c(centre), inradius(0.5 * std::min(w, h))
+    {
+        const double co = std::cos(angle), s = std::sin(angle);
+        const Vec2 body[4] = {{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}};
+        for (int k = 0; k < 4; ++k) v[k] = centre + Vec2(co * body[k].x() - s * body[k].y(), s * body[k].x() + co * body[k].y());
+        for (int k = 0; k < 4; ++k) {
+            const Vec2 e = v[(k + 1) % 4] - v[k];
+            n[k] = Vec2(e.y(), -e.x()).normalized();
+        }
+    }
+    ConvexOutline outline(bool bound) const { return {4, v, n, c, bound ? inradius : 0.0}; }
+};
+
+bool sameManifold(const ManifoldContact& a, const ManifoldContact& b)
+{
+    if (a.count != b.count || (a.count > 0 && a.normal != b.normal)) return false;
+    for (int k = 0; k < a.count; ++k)
+        if (a.overlap[k] != b.overlap[k] || a.point[k] != b.point[k] || a.feature[k] != b.feature[k]) return false;
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("collidePolygons: the cached separating face and the inradius bound change no answer")
+{
+    // Random rectangle pairs (aspect 1 to 4) from deep overlap to well apart, every angle; each
+    // answer compared bit for bit with the plain search (no cache, no inradius).
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int touching = 0, apart = 0, cached_rejections = 0;
+    for (int k = 0; k < 4000; ++k) {
+        const double wa = kSide * (1 + 3 * u(rng)), wb = kSide * (1 + 3 * u(rng));
+        const double dist = (0.5 + 0.25 * (wa + wb) / kSide) * kSide * (0.6 + 0.8 * u(rng)), dir = 2 * M_PI * u(rng);
+        const Rect a(Vec2(0, 0), wa, kSide, 2 * M_PI * u(rng)), b(Vec2(dist * std::cos(dir), dist * std::sin(dir)), wb, kSide, 2 * M_PI * u(rng));
+        const ManifoldContact plain = collidePolygons(a.outline(false), b.outline(false), kTol);
+        const ManifoldContact bounded = collidePolygons(a.outline(true), b.outline(true), kTol);
+        CHECK(sameManifold(plain, bounded));
+        // Every cache value, stale or nonsense, gives the plain answer; one that separates is kept.
+        for (int axis = 0; axis <= 17; axis += 1) {
+            uint8_t cache = uint8_t(axis == 17 ? 200 : axis);
+            const ManifoldContact m = collidePolygons(a.outline(true), b.outline(true), kTol, &cache);
+            if (!sameManifold(plain, m)) FAIL_CHECK("pair ", k, " cache ", axis);
+            CHECK((cache != 0) == (plain.count == 0));
+        }
+        (plain.count > 0 ? touching : apart) += 1;
+        uint8_t cache = 0;
+        collidePolygons(a.outline(true), b.outline(true), kTol, &cache);
+        if (cache != 0 && collidePolygons(a.outline(true), b.outline(true), kTol, &cache).count == 0) ++cached_rejections;
+    }
+    CHECK(touching > 1000);
+    CHECK(apart > 1000);
+    CHECK(cached_rejections == apart);
 }
