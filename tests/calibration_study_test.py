@@ -39,7 +39,7 @@ if [r["ties_best"] for r in rows] != [True, True, False]:
     fails.append(f"ties {[r['ties_best'] for r in rows]}")
 
 d = cs.decide(rows, {})
-if not d["how"].startswith("undecided") or d["winner"] != B:  # A, today's default, is not in the tie
+if not d["how"].startswith("undecided") or d["winner"] != B:  # cs.DEFAULT is not in the tie: the smallest D
     fails.append(f"undecided tie: {d}")
 d = cs.decide(rows, {B: 0.05, C: 0.27})
 if d["winner"] != C:

@@ -52,7 +52,9 @@ CAPS = ["0.5", "2.5"]
 PAPER_ANGLE = {"0.5": 25.0, "2.5": 35.0}
 PAPER_SLOPE = (35.0 - 25.0) / (45.0 - 10.0)
 FIG5_FRICTIONS = [10, 15, 20, 25, 30, 34, 40, 45]
-DEFAULT = ("paper_reduced", "spring", round(RATIOS["mindlin"], 3))
+# "Today's default" of the rule: the reading scenarios/paper/*.toml state. It was the engine's
+# default (paper_reduced, spring) until the 12-seed study put it out of the tie (README).
+DEFAULT = ("paper_literal", "spring_dashpot", round(RATIOS["mindlin"], 3))
 ANGLE_KEY = "surface_fit.angle_deg"
 
 
