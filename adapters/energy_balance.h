@@ -68,10 +68,21 @@ inline void tangentialEnergy(double k_old, double k_t, double c_t, double v_t, d
                              bool sliding, bool dashpot_t, ContactEnergy& e)
 {
     e.elastic_tangential = 0.5 * k_t * xi_new * xi_new;
-    if (dashpot_t) e.tangential_dashpot = c_t * v_t * v_t * dt;
-    // The slider takes the part of the tangential displacement the spring did not, at the
-    // spring's mean force over the step, (k_old xi_old + k_t xi_new) / 2.
-    if (sliding) e.sliding = 0.5 * (k_t * (xi_old + xi_new) + (k_old - k_t) * xi_old) * (xi_old + v_t * dt - xi_new);
+    const double mean_force = 0.5 * (k_old * xi_old + k_t * xi_new);
+    if (!sliding) {
+        if (dashpot_t) e.tangential_dashpot = c_t * v_t * v_t * dt;
+    } else if (!dashpot_t) {
+        // slip_reset = spring: the slider takes the part of the tangential displacement the
+        // spring did not, at the spring's mean force over the step.
+        e.sliding = mean_force * (xi_old + v_t * dt - xi_new);
+    } else {
+        // slip_reset = spring_dashpot: spring and dashpot together carry mu F_n, the spring reset
+        // to mu F_n less the dashpot's force, so it swings with v_t from step to step. The two
+        // elements cannot be told apart then: what the force applied at the end of the step,
+        // k_t xi_new + c_t v_t, put in over v_t dt, less what the spring stored at its mean force,
+        // is booked to the slider (the dashpot's column then holds only the steps not sliding).
+        e.sliding = (k_t * xi_new + c_t * v_t) * v_t * dt - mean_force * (xi_new - xi_old);
+    }
     // A spring whose stiffness changed: what its energy changed beyond the work of that mean
     // force (zero for a constant k_t).
     e.stiffness_change = 0.5 * (k_t - k_old) * xi_old * xi_new;

@@ -166,14 +166,23 @@ private:
     /// Contact u's bodies parted: its springs reset.
     void apart(Contact& c, size_t u)
     {
+        if (threads_ > 1) results_[u] = ContactResult{};
+        if (energy_on_) {
+            // The springs' energy goes with the contact, booked to the slider, so that it leaves
+            // the elastic total with a matching loss: the spring + dashpot reset leaves the
+            // tangential spring loaded by the dashpot's force right up to the parting.
+            ContactEnergy parted;
+            parted.sliding = partingEnergy(c, u);
+            contact_energy_[u] = parted;
+        }
         if (c.touching) {  // a contact apart since its last touch holds zeros already: not rewritten
             c.touching = c.sliding = false;
             c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
             c.points = 0;
         }
-        if (threads_ > 1) results_[u] = ContactResult{};
-        if (energy_on_) contact_energy_[u] = ContactEnergy{};
     }
+    /// The energy contact c's springs held when it parted (0 if it was not touching).
+    double partingEnergy(const Contact& c, size_t u) const;
     /// Records an overlap beyond the limit, for the report after the pass.
     void blowUp(BlowUp& out, const Contact& c, int first, int second, double overlap, double r_min) const;
     /// energy (null: not kept): each point's energy terms.

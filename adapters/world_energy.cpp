@@ -45,6 +45,27 @@ void World::accountCap()
     energy_.rotation_cap += loss;
 }
 
+double World::partingEnergy(const Contact& c, size_t u) const
+{
+    // The Hertz/Mindlin springs stiffen with the contact radius, which is zero at parting.
+    if (!c.touching || law_.normal == NormalModel::hertz) return 0.0;
+    const bool wall = u >= contacts_.particle.size();
+    const PairLaw& pl = wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair];
+    // Each point of a two-point manifold carries half the pair's springs (world_contacts.cpp).
+    const double k_t = (c.points > 1 ? 0.5 : 1.0) * pl.kappa * pl.k_n;
+    double e = 0.0;
+    for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
+    if (law_.rolling == RollingModel::epsd) {
+        const int i = wall ? -1 : c.i, j = wall ? c.i : c.j;
+        const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
+        const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
+        const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
+        const double k_r = rollingContactParams(law_.rolling, pl.k_n, pl.mu_r, law_.eta_r, law_.f_r, r_r, i_r, 0.0).k_r;
+        e += 0.5 * k_r * c.theta_r * c.theta_r;
+    }
+    return e;
+}
+
 double World::particleKinetic(size_t i) const
 {
     return 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.inertia[i] * p_.omega[i] * p_.omega[i]);

@@ -59,28 +59,37 @@ TEST_CASE("energy: a disc dropped on the floor loses (1 - e^2) of its impact ene
 
 TEST_CASE("energy: a block sliding to rest dissipates its kinetic energy in the slider")
 {
-    WorldDef def = balanced("paper_reduced");
-    def.contact.rolling_limit_mgr = 1e3;  // rotation locked: it slides, never rolls
-    const double v0 = 0.5;
-    World w = discOverFloor(def, kR, Vec2(v0, 0));
-    const double ke0 = w.kineticEnergy();
-    w.advanceTo(v0 / (9.81 * std::tan(deg(30))) + 0.02);  // stopped: t = v0 / (mu g)
-    REQUIRE(std::abs(w.particles().vel[0].x()) < 1e-6);
-    const EnergyBalance& b = w.energyBalance();
-    CHECK(b.contacts.sliding == doctest::Approx(ke0).epsilon(0.01));
-    CHECK(std::abs(b.rotation_cap) < 1e-6 * ke0);  // a locked disc at rest gives the cap nothing
-    CHECK(std::abs(residual(w)) < 0.01 * ke0);
+    for (const std::string reset : {"spring", "spring_dashpot"}) {
+        CAPTURE(reset);
+        WorldDef def = balanced("paper_reduced");
+        def.contact.slip_reset = reset;
+        def.contact.rolling_limit_mgr = 1e3;  // rotation locked: it slides, never rolls
+        const double v0 = 0.5;
+        World w = discOverFloor(def, kR, Vec2(v0, 0));
+        const double ke0 = w.kineticEnergy();
+        w.advanceTo(v0 / (9.81 * std::tan(deg(30))) + 0.02);  // stopped: t = v0 / (mu g)
+        REQUIRE(std::abs(w.particles().vel[0].x()) < 1e-6);
+        const EnergyBalance& b = w.energyBalance();
+        CHECK(b.contacts.sliding == doctest::Approx(ke0).epsilon(0.01));
+        CHECK(std::abs(b.rotation_cap) < 1e-6 * ke0);  // a locked disc at rest gives the cap nothing
+        CHECK(std::abs(residual(w)) < 0.01 * ke0);
+    }
 }
 
 TEST_CASE("energy: a disc launched sliding rolls off at 2/3 of its speed; the slider took a third of its energy")
 {
-    const double v0 = 0.5;
-    World w = discOverFloor(balanced(), kR, Vec2(v0, 0));
-    const double ke0 = w.kineticEnergy();
-    w.advanceTo(0.1);
-    REQUIRE(w.particles().vel[0].x() == doctest::Approx(2 * v0 / 3).epsilon(1e-3));
-    CHECK(w.energyBalance().contacts.sliding == doctest::Approx(ke0 / 3).epsilon(0.01));
-    CHECK(std::abs(residual(w)) < 0.01 * ke0);
+    for (const std::string reset : {"spring", "spring_dashpot"}) {
+        CAPTURE(reset);
+        WorldDef def = balanced();
+        def.contact.slip_reset = reset;
+        const double v0 = 0.5;
+        World w = discOverFloor(def, kR, Vec2(v0, 0));
+        const double ke0 = w.kineticEnergy();
+        w.advanceTo(0.1);
+        REQUIRE(w.particles().vel[0].x() == doctest::Approx(2 * v0 / 3).epsilon(1e-3));
+        CHECK(w.energyBalance().contacts.sliding == doctest::Approx(ke0 / 3).epsilon(0.01));
+        CHECK(std::abs(residual(w)) < 0.01 * ke0);
+    }
 }
 
 TEST_CASE("energy: a floor moving up at v does the work m g v t that lifts the disc on it")
@@ -125,13 +134,19 @@ TEST_CASE("energy: a moving frame's forces do the work the particle gains")
 
 TEST_CASE("energy: a settling packing's balance closes within 1 % of the work done; removal keeps it")
 {
-    for (const std::string rolling : {"paper_reduced", "epsd"}) {
+    // Both slip resets: with spring + dashpot the spring stays loaded by the dashpot's force up
+    // to parting, which is where the books once lost a third of the work.
+    for (const std::string rolling : {"paper_reduced", "epsd"})
+    for (const std::string reset : {"spring", "spring_dashpot"}) {
         CAPTURE(rolling);
+        CAPTURE(reset);
         LatticeFillDef fill;
         fill.x_max_m = 0.1;
         fill.y_max_m = 0.2;
         fill.count = 150;
-        World w(balanced(rolling), latticeFill(fill, SizeDistributionDef{}), boxWalls(0.1, 0.2, false));
+        WorldDef def = balanced(rolling);
+        def.contact.slip_reset = reset;
+        World w(def, latticeFill(fill, SizeDistributionDef{}), boxWalls(0.1, 0.2, false));
         w.advanceTo(0.4);
         const EnergyBalance& b = w.energyBalance();
         INFO("gravity " << b.gravity << " dissipated " << b.dissipated() << " residual " << residual(w));
@@ -139,7 +154,9 @@ TEST_CASE("energy: a settling packing's balance closes within 1 % of the work do
         CHECK(b.dissipated() > 0.5 * b.gravity);
         CHECK(b.contacts.normal_dashpot > 0.0);
         CHECK(b.contacts.tangential_dashpot > 0.0);
-        CHECK(b.contacts.sliding > 0.0);
+        // Under spring + dashpot the two share each sliding step: only their sum is the slider's.
+        if (reset == "spring") CHECK(b.contacts.sliding > 0.0);
+        else CHECK(b.contacts.sliding + b.contacts.tangential_dashpot > 0.0);
         if (rolling == "epsd") CHECK(b.contacts.rolling_dashpot + b.contacts.rolling_slider > 0.0);
         else CHECK(b.rotation_cap > 0.0);
         CHECK(std::abs(residual(w)) < 0.01 * energyScale(b));
