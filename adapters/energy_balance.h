@@ -62,38 +62,45 @@ inline double energyScale(const EnergyBalance& b)
            + std::abs(b.contacts.stiffness_change);
 }
 
+/// One step of a contact point's tangential element, as the law took it: the slip rate v_t, the
+/// spring history before and after, and the force the element applied (f_t, signed as
+/// tangentialForce's) at the last step's evaluation and at this one.
+struct TangentialStep {
+    double v_t, xi_old, xi_new, f_old, f_new;
+    bool sliding;   ///< the slider acted
+    bool dashpot_t; ///< the dashpot's force acted (not sliding, or sliding under spring_dashpot)
+};
+
 /// The tangential Voigt element and slider of one point: spring k_old at the last step's
-/// evaluation and k_t at this one, dashpot c_t (see pointEnergy for the other arguments).
-inline void tangentialEnergy(double k_old, double k_t, double c_t, double v_t, double dt, double xi_old, double xi_new,
-                             bool sliding, bool dashpot_t, ContactEnergy& e)
+/// evaluation and k_t at this one, dashpot c_t.
+inline void tangentialEnergy(double k_old, double k_t, double c_t, double dt, const TangentialStep& s, ContactEnergy& e)
 {
-    e.elastic_tangential = 0.5 * k_t * xi_new * xi_new;
-    const double mean_force = 0.5 * (k_old * xi_old + k_t * xi_new);
-    if (!sliding) {
-        if (dashpot_t) e.tangential_dashpot = c_t * v_t * v_t * dt;
-    } else if (!dashpot_t) {
+    e.elastic_tangential = 0.5 * k_t * s.xi_new * s.xi_new;
+    const double mean_force = 0.5 * (k_old * s.xi_old + k_t * s.xi_new);
+    if (!s.sliding) {
+        if (s.dashpot_t) e.tangential_dashpot = c_t * s.v_t * s.v_t * dt;
+    } else if (!s.dashpot_t) {
         // slip_reset = spring: the slider takes the part of the tangential displacement the
         // spring did not, at the spring's mean force over the step.
-        e.sliding = mean_force * (xi_old + v_t * dt - xi_new);
+        e.sliding = mean_force * (s.xi_old + s.v_t * dt - s.xi_new);
     } else {
         // slip_reset = spring_dashpot: spring and dashpot together carry mu F_n, the spring reset
         // to mu F_n less the dashpot's force, so it swings with v_t from step to step. The two
-        // elements cannot be told apart then: what the force applied at the end of the step,
-        // k_t xi_new + c_t v_t, put in over v_t dt, less what the spring stored at its mean force,
-        // is booked to the slider (the dashpot's column then holds only the steps not sliding).
-        e.sliding = (k_t * xi_new + c_t * v_t) * v_t * dt - mean_force * (xi_new - xi_old);
+        // elements cannot be told apart then: what the applied force put in over v_t dt, at its
+        // mean over the step (as the integrator applies it), less what the spring stored at its
+        // mean force, is booked to the slider (the dashpot's column holds only the steps not sliding).
+        e.sliding = -0.5 * (s.f_old + s.f_new) * s.v_t * dt - mean_force * (s.xi_new - s.xi_old);
     }
     // A spring whose stiffness changed: what its energy changed beyond the work of that mean
     // force (zero for a constant k_t).
-    e.stiffness_change = 0.5 * (k_t - k_old) * xi_old * xi_new;
+    e.stiffness_change = 0.5 * (k_t - k_old) * s.xi_old * s.xi_new;
 }
 
 /// One contact point's terms under the linear laws (hertz_line, hooke). k_n, k_t: the point's
-/// springs; overlap and approach rate of the normal, slip rate v_t; xi_old, xi_new: the tangential spring before and after the step; f_n
-/// the normal force (clamped), sliding: the slider acted; dashpot_t: the tangential dashpot's
-/// force acted (not sliding, or sliding under slip_reset = spring_dashpot).
-inline ContactEnergy pointEnergy(double k_n, double k_t, double c_t, double overlap, double approach, double v_t,
-                                 double dt, double f_n, double xi_old, double xi_new, bool sliding, bool dashpot_t)
+/// springs; overlap and approach rate of the normal; f_n the normal force (clamped); t the
+/// tangential step.
+inline ContactEnergy pointEnergy(double k_n, double k_t, double c_t, double overlap, double approach, double dt,
+                                 double f_n, const TangentialStep& t)
 {
     ContactEnergy e;
     e.elastic_normal = 0.5 * k_n * overlap * overlap;
@@ -103,15 +110,14 @@ inline ContactEnergy pointEnergy(double k_n, double k_t, double c_t, double over
     // their mean force).
     if (f_n > 0.0) e.normal_dashpot = (f_n - k_n * overlap) * approach * dt;
     else e.normal_dashpot = -k_n * (overlap - 0.5 * approach * dt) * approach * dt;
-    tangentialEnergy(k_t, k_t, c_t, v_t, dt, xi_old, xi_new, sliding, dashpot_t, e);
+    tangentialEnergy(k_t, k_t, c_t, dt, t, e);
     return e;
 }
 
 /// One contact point's terms under Hertz + Mindlin (hertz.h): k_n, k_t per metre of the contact
 /// radius a, c_n, c_t per sqrt(a); the other arguments as pointEnergy's.
 inline ContactEnergy hertzPointEnergy(double k_n, double k_t, double c_n, double c_t, double overlap, double a,
-                                      double approach, double v_t, double dt, double xi_old, double xi_new, bool sliding,
-                                      bool dashpot_t)
+                                      double approach, double dt, const TangentialStep& t)
 {
     ContactEnergy e;
     const double root_a = std::sqrt(a);
@@ -124,7 +130,7 @@ inline ContactEnergy hertzPointEnergy(double k_n, double k_t, double c_n, double
     // d - approach dt.
     const double before = overlap - approach * dt;
     const double a_before = before > 0.0 ? a * std::sqrt(before / overlap) : 0.0;
-    tangentialEnergy(k_t * a_before, k_t * a, c_t * root_a, v_t, dt, xi_old, xi_new, sliding, dashpot_t, e);
+    tangentialEnergy(k_t * a_before, k_t * a, c_t * root_a, dt, t, e);
     return e;
 }
 

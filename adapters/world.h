@@ -193,6 +193,9 @@ private:
     /// Ai et al.'s per-contact rolling models for a disc j and a disc i (or a wall, i < 0):
     /// the torque on the first body; e (may be null) gets the rolling energy terms.
     double rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const;
+    /// Ai et al.'s spring, dashpot and cap for contact c of disc j and disc i (or a wall, i < 0)
+    /// under a normal force f_n.
+    RollingContactParams rollingParams(const Contact& c, int i, int j, double f_n) const;
     /// Every particle's force and torque: gravity plus its contacts' results, in pair-list order.
     void gatherContactResults();
     void buildIncidence();

@@ -187,7 +187,13 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
         r.f_n = f.f_n;
         r.f_t = f.f_t;
         r.sliding = f.sliding;
-        if (energy) energy[q] = evaluatePointEnergy(p, r.motion, dt_, f, xi_old, r.xi);
+        if (energy) {
+            // The point's force at the last step: the contact's, shared among its points (one
+            // point for discs and spheres; a polygon's two points take half each).
+            const Contact& c = contactAt(size_t(r.contact));
+            const double f_t_old = c.touching && c.points == r.count ? c.f_t / r.count : 0.0;
+            energy[q] = evaluatePointEnergy(p, r.motion, dt_, f, xi_old, r.xi, f_t_old);
+        }
     }
 }
 
@@ -267,20 +273,24 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
 double World::rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const
 {
     if (law_.rolling != RollingModel::constant_torque && law_.rolling != RollingModel::epsd) return 0.0;
+    // Hertz's dashpot may pull at the end of an impact: no rolling resistance under tension.
+    const RollingContactParams rp = rollingParams(c, i, j, std::max(c.f_n, 0.0));
+    // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
+    const double omega_rel = (i < 0 ? wall_omega : p_.omega[i]) - p_.omega[j];
+    const double theta_old = c.theta_r;
+    const double m_first = rollingContactTorque(law_.rolling, rp, omega_rel, dt_, c.theta_r);
+    if (e) rollingEnergy(rp.k_r, m_first, omega_rel, dt_, theta_old, c.theta_r, *e);
+    return m_first;
+}
+
+RollingContactParams World::rollingParams(const Contact& c, int i, int j, double f_n) const
+{
     const bool wall = i < 0;
     const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
     const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
     const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
     const PairLaw& pl = wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair];
-    // Hertz's dashpot may pull at the end of an impact: no rolling resistance under tension.
-    const RollingContactParams rp = rollingContactParams(law_.rolling, pl.k_n, pl.mu_r,
-                                                         law_.eta_r, law_.f_r, r_r, i_r, std::max(c.f_n, 0.0));
-    // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
-    const double omega_rel = (wall ? wall_omega : p_.omega[i]) - p_.omega[j];
-    const double theta_old = c.theta_r;
-    const double m_first = rollingContactTorque(law_.rolling, rp, omega_rel, dt_, c.theta_r);
-    if (e) rollingEnergy(rp.k_r, m_first, omega_rel, dt_, theta_old, c.theta_r, *e);
-    return m_first;
+    return rollingContactParams(law_.rolling, pl.k_n, pl.mu_r, law_.eta_r, law_.f_r, r_r, i_r, f_n);
 }
 
 void World::buildIncidence()

@@ -56,11 +56,7 @@ double World::partingEnergy(const Contact& c, size_t u) const
     double e = 0.0;
     for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
     if (law_.rolling == RollingModel::epsd) {
-        const int i = wall ? -1 : c.i, j = wall ? c.i : c.j;
-        const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
-        const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
-        const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
-        const double k_r = rollingContactParams(law_.rolling, pl.k_n, pl.mu_r, law_.eta_r, law_.f_r, r_r, i_r, 0.0).k_r;
+        const double k_r = rollingParams(c, wall ? -1 : c.i, wall ? c.i : c.j, 0.0).k_r;
         e += 0.5 * k_r * c.theta_r * c.theta_r;
     }
     return e;

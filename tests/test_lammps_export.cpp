@@ -127,9 +127,14 @@ TEST_CASE("What LAMMPS cannot express is refused or named")
     CHECK(std::stod(m[1]) == doctest::Approx(2.25 * sds.world.law().k_n_pp * 2.5 * 2.5).epsilon(1e-9));
     // Every note is in the deck's header too.
     for (const std::string& n : sds.deck.notes) CHECK(sds.deck.input.find("#   - " + n) != std::string::npos);
-    bool slip_noted = false;
-    for (const std::string& n : sds.deck.notes) slip_noted |= n.find("slip_reset = spring ") != std::string::npos;
-    CHECK(slip_noted);
+    // The default slip reset (spring + dashpot) is LAMMPS's; the spring alone is only approximated.
+    const auto slipNoted = [](const Exported& x) {
+        bool noted = false;
+        for (const std::string& n : x.deck.notes) noted |= n.find("slip_reset = spring ") != std::string::npos;
+        return noted;
+    };
+    CHECK_FALSE(slipNoted(sds));
+    CHECK(slipNoted(exportSmallBox({"contact.slip_reset=\"spring\""}, "sds")));
     CHECK_THROWS_AS(exportSmallBox({"particles.shape=\"polygon\""}, "none"), InputError);
     CHECK_THROWS_AS(exportSmallBox({"contact.damping_ratio=8.0"}, "none"), InputError);
     // Spheres and Hertz are not mapped yet.

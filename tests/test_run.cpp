@@ -74,8 +74,11 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
     CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));
-    // The energy balance closes (tests/test_energy.cpp for its terms); the build is recorded.
-    CHECK(std::abs(r["energy"]["residual_fraction"].get<double>()) < 0.01);
+    // The energy balance closes (tests/test_energy.cpp checks its terms to 1 %). Here within 2 %:
+    // this settling box's critical tangential dashpots and locking caps make slip rates that
+    // alternate from step to step, where the books' step conventions differ by about 1.2 %
+    // (README, "Energy balance"); a dropped term is tens of per cent.
+    CHECK(std::abs(r["energy"]["residual_fraction"].get<double>()) < 0.02);
     CHECK(r["energy"]["work_gravity_j_m"].get<double>() > 0.0);
     CHECK(s["build"]["box2d"] == "2.4.1");
     CHECK(s["build"]["cores"].get<unsigned>() >= 1);

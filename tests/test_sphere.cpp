@@ -165,8 +165,12 @@ TEST_CASE("Hertz/Mindlin rig: loading, sliding and tensile unloading of a pair a
                 CHECK(near(rig.w.particles().force[rig.j()].dot(n), f_n));
             }
         }
-        {   // Sliding at fixed overlap: k_t = 8 G* sqrt(R* d), the dashpot of the same zeta, then mu F_n.
-            SphereRig rig(def, wall);
+        for (const std::string reset : {"spring_dashpot", "spring"}) {
+            // Sliding at fixed overlap: k_t = 8 G* sqrt(R* d), the dashpot of the same zeta, then mu F_n.
+            CAPTURE(reset);
+            WorldDef reset_def = def;
+            reset_def.contact.slip_reset = reset;
+            SphereRig rig(reset_def, wall);
             const double d = 2e-5, v_t = 0.01, dt = rig.w.timeStep(), a = std::sqrt(rig.rStar() * d);
             const double f_n = 4.0 / 3.0 * es * a * d, k_t = 8 * gs * a, c_t = 2 * zetaOf(e) * std::sqrt(rig.mStar() * k_t);
             double xi = 0;
@@ -177,7 +181,7 @@ TEST_CASE("Hertz/Mindlin rig: loading, sliding and tensile unloading of a pair a
                 double f_t = -k_t * xi - c_t * v_t;
                 if (std::abs(f_t) > mu * f_n) {
                     f_t = std::copysign(mu * f_n, f_t);
-                    xi = -f_t / k_t;
+                    xi = reset == "spring" ? -f_t / k_t : -(f_t + c_t * v_t) / k_t;
                     slid = true;
                 }
                 CHECK(near(rig.contact().f_n, f_n));

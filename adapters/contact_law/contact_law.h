@@ -29,11 +29,12 @@ struct ContactLawDef {
     std::string tangential = "linear_history"; ///< linear_history | none | mindlin (with hertz)
     /// K_t / K_n. Absent: Mindlin's no-slip ratio 2(1-nu)/(2-nu) for the particle's nu.
     std::optional<double> stiffness_ratio;
-    std::string slip_reset = "spring";  ///< spring | spring_dashpot
+    /// spring_dashpot and paper_literal: the reading report/calibration.md picked (12 seeds).
+    std::string slip_reset = "spring_dashpot"; ///< spring | spring_dashpot
     double friction_particle_deg = 34;  ///< particle-particle friction angle (the paper: 34 deg)
     double friction_wall_deg = 30;      ///< particle-wall friction angle (the paper: 30 deg)
 
-    std::string rolling = "paper_reduced"; ///< none | paper_reduced | paper_literal | constant_torque | epsd
+    std::string rolling = "paper_literal"; ///< none | paper_reduced | paper_literal | constant_torque | epsd
     double rolling_limit_mgr = 2.5;     ///< alpha in M_lim = alpha m g r (paper caps)
     double rolling_friction = 0.1;      ///< mu_r (Ai types A and C)
     double rolling_damping_ratio = 0.3; ///< eta_r of the epsd dashpot

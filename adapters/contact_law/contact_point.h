@@ -60,18 +60,18 @@ inline PointForce evaluatePoint(const PointParams& p, const PointMotion& m, doub
 }
 
 /// The energy terms of the step evaluatePoint took (f its result, xi_old the history before it,
-/// xi_new after), by the same law.
+/// xi_new after, f_t_old the tangential force the point applied at the last step), by the same law.
 inline ContactEnergy evaluatePointEnergy(const PointParams& p, const PointMotion& m, double dt, const PointForce& f,
-                                         double xi_old, double xi_new)
+                                         double xi_old, double xi_new, double f_t_old)
 {
     // The tangential dashpot acts unless the slider holds the whole force.
     const bool dashpot_t = p.friction && (!f.sliding || p.tangential.reset == SlipReset::spring_dashpot);
     const double k_t = p.friction ? p.tangential.k_t : 0.0;
+    const TangentialStep t{m.slip_m_s, xi_old, xi_new, f_t_old, f.f_t, f.sliding, dashpot_t};
     if (p.hertz)
         return hertzPointEnergy(p.k_n, k_t, p.c_n, p.tangential.c_t, m.overlap_m, m.contact_radius_m, m.approach_m_s,
-                                m.slip_m_s, dt, xi_old, xi_new, f.sliding, dashpot_t);
-    return pointEnergy(p.k_n, k_t, p.tangential.c_t, m.overlap_m, m.approach_m_s, m.slip_m_s, dt, f.f_n, xi_old, xi_new,
-                       f.sliding, dashpot_t);
+                                dt, t);
+    return pointEnergy(p.k_n, k_t, p.tangential.c_t, m.overlap_m, m.approach_m_s, dt, f.f_n, t);
 }
 
 } // namespace oh
