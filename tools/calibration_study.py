@@ -184,7 +184,7 @@ def builds_of(sweep, root):
     return sorted(out)
 
 
-def write(out, stats, rows, decision, slopes, missing, seeds, builds):
+def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps):
     os.makedirs(out, exist_ok=True)
     lines = ["# Calibration of the paper's open choices", "",
              "Written by `tools/calibration_study.py` (the rule is in its docstring and below, fixed before the runs). "
@@ -205,6 +205,15 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds):
     if slopes:
         lines += ["", "Fig. 5 slopes (weighted fit, mean of both caps): "
                   + "; ".join(f"{label(c)}: {s:.3f}" for c, s in slopes.items())]
+    for combo, caps in sweeps.items():
+        frictions = [p[0] for p in caps[CAPS[0]]["points"]]
+        lines += ["", f"**Fig. 5 sweep, {label(combo)}** (repose angle, deg, mean +- SE (n); the paper's slope 0.29):", "",
+                  "| M_lim (m g r) | " + " | ".join(f"{f:g} deg" for f in frictions) + " | slope +- SE |",
+                  "| --- | " + " | ".join("---" for _ in frictions) + " | --- |"]
+        for cap in CAPS:
+            c = caps[cap]
+            cells = [f"{m:.1f} +- {e:.1f} ({n})" for _, m, e, n in c["points"]]
+            lines.append(f"| {cap} | " + " | ".join(cells) + f" | {c['slope']:.3f} +- {c['slope_se']:.3f} |")
     tmp = os.path.join(out, "calibration.md.tmp")
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -219,12 +228,18 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds):
                                          "n": stats[r["combo"]][c][2], "angles_deg": stats[r["combo"]][c][3]}
                                      for c in CAPS}} for r in rows],
             "decision": {"reading": label(decision["winner"]), "how": decision["how"]},
-            "fig5_slopes": {label(c): s for c, s in slopes.items()}}
+            "fig5_slopes": {label(c): s for c, s in slopes.items()},
+            "fig5_sweeps": {label(combo): {cap: {"slope": c["slope"], "slope_se": c["slope_se"],
+                                                 "points": [{"friction_deg": f, "mean_deg": m, "se_deg": e, "n": n}
+                                                            for f, m, e, n in c["points"]]}
+                                           for cap, c in caps.items()} for combo, caps in sweeps.items()}}
     tmp = os.path.join(out, "calibration.json.tmp")
     with open(tmp, "w") as f:
         json.dump(data, f, indent=2)
     os.replace(tmp, os.path.join(out, "calibration.json"))
     figure(out, stats, rows)
+    if sweeps:
+        figure_fig5(out, sweeps)
 
 
 def figure(out, stats, rows):
@@ -250,6 +265,30 @@ def figure(out, stats, rows):
     plt.close(fig)
 
 
+def figure_fig5(out, sweeps):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for k, (combo, caps) in enumerate(sweeps.items()):
+        for j, cap in enumerate(CAPS):
+            c = caps[cap]
+            x = [p[0] + (k - 0.5) * 0.6 for p in c["points"]]
+            ax.errorbar(x, [p[1] for p in c["points"]], yerr=[p[2] for p in c["points"]], fmt="os"[j] + "-",
+                        capsize=3, color=f"C{k}", mfc="none" if j else None,
+                        label=f"{label(combo)}, M_lim {cap} (slope {c['slope']:.2f} +- {c['slope_se']:.2f})")
+    ax.plot([10, 45], [25, 35], "k--", lw=0.8, label="the paper's Fig. 5 trend (slope 0.29)")
+    ax.set_xlabel("particle friction angle (deg)")
+    ax.set_ylabel("repose angle (deg), mean +- SE")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig_calibration_fig5.png"), dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--phase", choices=["combos", "fig5"], default="combos")
@@ -268,7 +307,7 @@ def main():
     if not stats:
         sys.exit(f"no combination has finished runs at both caps yet ({missing} runs not finished)")
     rows = rank(stats)
-    slopes = {}
+    slopes, sweeps = {}, {}
     best_two = [r["combo"] for r in rows[:2]]
     for combo in best_two:
         folder = os.path.join(a.runs, "fig5_" + "_".join(str(x) for x in combo))
@@ -279,10 +318,12 @@ def main():
         by, _ = group(s5["runs"], lambda v: (str(display(v["contact.rolling_limit"])), v["contact.friction_particle"]))
         caps = []
         for cap in CAPS:
-            pts = sorted((float(str(f).split()[0]), *pa.mean_se(ang)) for (c, f), ang in by.items() if c == cap)
-            caps.append(weighted_slope([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts])[0])
+            pts = sorted((float(str(f).split()[0]), *pa.mean_se(ang), len(ang)) for (c, f), ang in by.items() if c == cap)
+            slope, slope_se = weighted_slope([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts])
+            caps.append(slope)
+            sweeps.setdefault(combo, {})[cap] = {"points": pts, "slope": slope, "slope_se": slope_se}
         slopes[combo] = sum(caps) / len(caps)
-    write(a.out, stats, rows, decide(rows, slopes), slopes, missing, a.seeds, builds_of(sweep, combos_dir))
+    write(a.out, stats, rows, decide(rows, slopes), slopes, missing, a.seeds, builds_of(sweep, combos_dir), sweeps)
     print(open(os.path.join(a.out, "calibration.md")).read())
 
 
