@@ -25,9 +25,14 @@ column-top line):
      caps' weighted-fit slopes) is closest to the paper's 0.29 deg/deg (25 -> 35 deg over
      10 -> 45 deg) wins, once the fig5 phase has run for them; until then the decision is
      "undecided" and today's default stays if it is in the tie, else b.
+Phase `sensitivity` (after the decision; it changes nothing in it): the winner, one factor
+changed at a time, both caps, 8 seeds each: the fill released at once (particles.fill =
+"lattice") instead of poured in 3 layers, and the tangential dashpot at 0.3 of critical instead
+of 1. A factor moves a cap's angle when |mean(changed) - mean(as is)| exceeds 2 SEs of the
+difference, sqrt(SE_1^2 + SE_2^2); the reference runs are part of the same sweep (same build).
 Writes OUT/calibration.md and OUT/calibration.json (and a figure where matplotlib is installed).
 
-  tools/calibration_study.py [--phase combos|fig5] [--seeds N] [--jobs N] [--runs DIR] [--out DIR]
+  tools/calibration_study.py [--phase combos|fig5|sensitivity] [--seeds N] [--jobs N] [--runs DIR] [--out DIR]
                              [--bin PATH] [--analyse-only]
 """
 import argparse
@@ -56,6 +61,10 @@ FIG5_FRICTIONS = [10, 15, 20, 25, 30, 34, 40, 45]
 # default (paper_reduced, spring) until the 12-seed study put it out of the tie (README).
 DEFAULT = ("paper_literal", "spring_dashpot", round(RATIOS["mindlin"], 3))
 ANGLE_KEY = "surface_fit.angle_deg"
+# Phase sensitivity: (name, key, the value as is, the changed values); 8 seeds each.
+SENSITIVITY = [("fill", "particles.fill", '"layers"', ['"lattice"']),
+               ("tangential damping", "contact.tangential_damping_ratio", "1.0", ["0.3"])]
+SENSITIVITY_SEEDS = 8
 
 
 def sweep_args(phase, combo_values=None):
@@ -82,6 +91,34 @@ def run_sweep(binary, folder, vary, seeds, jobs, collect):
         sys.exit(f"sweep failed ({res.returncode}): {res.stdout[-2000:]}")
     with open(os.path.join(folder, "sweep.json")) as f:
         return json.load(f)
+
+
+def sensitivity(binary, runs, winner, jobs, collect):
+    """Phase sensitivity: [{factor, value, cap, mean, se, n, shift, shift_se, moves}] against the
+    winner as is. The first factor's sweep carries the reference runs (its value as is)."""
+    base = [(k, [v]) for (k, _), v in zip(CHOICES, _combo_values(winner))] + [("contact.rolling_limit", CAPS)]
+    by_factor, reference = {}, None
+    for k, (name, key, as_is, changed) in enumerate(SENSITIVITY):
+        values = ([as_is] if k == 0 else []) + changed
+        vary = []
+        for kk, vv in base + [(key, values)]:
+            vary += ["--vary", f"{kk}={','.join(vv)}"]
+        folder = os.path.join(runs, "sensitivity_" + name.replace(" ", "_"))
+        s = run_sweep(binary, folder, vary, SENSITIVITY_SEEDS, jobs, collect)
+        by, _ = group(s["runs"], lambda v, key=key: (str(display(v["contact.rolling_limit"])), str(display(v[key]))))
+        if k == 0:
+            reference = {cap: ang for (cap, val), ang in by.items() if val == str(display(json.loads(as_is)))}
+        by_factor[name] = {(cap, val): ang for (cap, val), ang in by.items() if val != str(display(json.loads(as_is)))}
+    rows = []
+    for name, cells in by_factor.items():
+        for (cap, val), ang in sorted(cells.items()):
+            m, e = pa.mean_se(ang)
+            m0, e0 = pa.mean_se(reference.get(cap, []))
+            se = math.hypot(e, e0)
+            rows.append({"factor": name, "value": val, "cap": cap, "mean_deg": m, "se_deg": e, "n": len(ang),
+                         "reference_mean_deg": m0, "reference_se_deg": e0, "reference_n": len(reference.get(cap, [])),
+                         "shift_deg": m - m0, "shift_se_deg": se, "moves": abs(m - m0) > 2 * se})
+    return rows
 
 
 def display(v):
@@ -184,7 +221,7 @@ def builds_of(sweep, root):
     return sorted(out)
 
 
-def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps):
+def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, sens):
     os.makedirs(out, exist_ok=True)
     lines = ["# Calibration of the paper's open choices", "",
              "Written by `tools/calibration_study.py` (the rule is in its docstring and below, fixed before the runs). "
@@ -205,6 +242,14 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps):
     if slopes:
         lines += ["", "Fig. 5 slopes (weighted fit, mean of both caps): "
                   + "; ".join(f"{label(c)}: {s:.3f}" for c, s in slopes.items())]
+    if sens:
+        lines += ["", f"**Sensitivity of the winner** (one factor changed, {SENSITIVITY_SEEDS} seeds each; "
+                  "it moves a cap's angle when the shift exceeds 2 SE):", "",
+                  "| factor | M_lim (m g r) | as is | changed | shift | moves |", "| --- | --- | --- | --- | --- | --- |"]
+        for r in sens:
+            lines.append(f"| {r['factor']} = {r['value']} | {r['cap']} | {r['reference_mean_deg']:.1f} +- "
+                         f"{r['reference_se_deg']:.1f} ({r['reference_n']}) | {r['mean_deg']:.1f} +- {r['se_deg']:.1f} "
+                         f"({r['n']}) | {r['shift_deg']:+.1f} +- {r['shift_se_deg']:.1f} | {'yes' if r['moves'] else 'no'} |")
     for combo, caps in sweeps.items():
         frictions = [p[0] for p in caps[CAPS[0]]["points"]]
         lines += ["", f"**Fig. 5 sweep, {label(combo)}** (repose angle, deg, mean +- SE (n); the paper's slope 0.29):", "",
@@ -232,7 +277,8 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps):
             "fig5_sweeps": {label(combo): {cap: {"slope": c["slope"], "slope_se": c["slope_se"],
                                                  "points": [{"friction_deg": f, "mean_deg": m, "se_deg": e, "n": n}
                                                             for f, m, e, n in c["points"]]}
-                                           for cap, c in caps.items()} for combo, caps in sweeps.items()}}
+                                           for cap, c in caps.items()} for combo, caps in sweeps.items()},
+            "sensitivity": sens}
     tmp = os.path.join(out, "calibration.json.tmp")
     with open(tmp, "w") as f:
         json.dump(data, f, indent=2)
@@ -291,7 +337,7 @@ def figure_fig5(out, sweeps):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--phase", choices=["combos", "fig5"], default="combos")
+    ap.add_argument("--phase", choices=["combos", "fig5", "sensitivity"], default="combos")
     ap.add_argument("--seeds", type=int, default=12)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--runs", default=os.path.join(ROOT, "runs", "calibration"), help="sweep folders")
@@ -323,7 +369,11 @@ def main():
             caps.append(slope)
             sweeps.setdefault(combo, {})[cap] = {"points": pts, "slope": slope, "slope_se": slope_se}
         slopes[combo] = sum(caps) / len(caps)
-    write(a.out, stats, rows, decide(rows, slopes), slopes, missing, a.seeds, builds_of(sweep, combos_dir), sweeps)
+    decision = decide(rows, slopes)
+    sens = []
+    if a.phase == "sensitivity" or os.path.isdir(os.path.join(a.runs, "sensitivity_fill")):
+        sens = sensitivity(a.bin, a.runs, decision["winner"], a.jobs, collect=a.analyse_only or a.phase != "sensitivity")
+    write(a.out, stats, rows, decision, slopes, missing, a.seeds, builds_of(sweep, combos_dir), sweeps, sens)
     print(open(os.path.join(a.out, "calibration.md")).read())
 
 

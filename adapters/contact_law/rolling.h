@@ -9,7 +9,7 @@
 //    alpha < sin(theta) < 3 alpha (locks, unlocks, chatters); the reduced one rolls at
 //    a = (2/3) g (sin(theta) - alpha). Yet the literal reading (with the spring + dashpot slip
 //    reset) is the one whose repose angles match the paper at 12 seeds (report/calibration.md),
-//    so it is the default; the chatter band is narrow and a heap's discs rarely sit in it.
+//    so it is the default (its locking and unlocking on an incline is tested, test_rolling.cpp).
 //  * per contact, like the tangential force (Ai, Chen, Rotter, Ooi, Powder Technol. 206, 2011):
 //      constant_torque (type A): M_r = -sign(omega_rel) mu_r R_r F_n;
 //      epsd (type C): spring k_r = 2.25 k_n mu_r^2 R_r^2 (eq. 21) + dashpot, capped at mu_r R_r F_n.
