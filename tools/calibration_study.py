@@ -97,7 +97,7 @@ def sensitivity(binary, runs, winner, jobs, collect):
     """Phase sensitivity: [{factor, value, cap, mean, se, n, shift, shift_se, moves}] against the
     winner as is. The first factor's sweep carries the reference runs (its value as is)."""
     base = [(k, [v]) for (k, _), v in zip(CHOICES, _combo_values(winner))] + [("contact.rolling_limit", CAPS)]
-    by_factor, reference = {}, None
+    by_factor, reference, builds = {}, None, set()
     for k, (name, key, as_is, changed) in enumerate(SENSITIVITY):
         values = ([as_is] if k == 0 else []) + changed
         vary = []
@@ -105,6 +105,7 @@ def sensitivity(binary, runs, winner, jobs, collect):
             vary += ["--vary", f"{kk}={','.join(vv)}"]
         folder = os.path.join(runs, "sensitivity_" + name.replace(" ", "_"))
         s = run_sweep(binary, folder, vary, SENSITIVITY_SEEDS, jobs, collect)
+        builds.update(builds_of(s, folder))
         by, _ = group(s["runs"], lambda v, key=key: (str(display(v["contact.rolling_limit"])), str(display(v[key]))))
         if k == 0:
             reference = {cap: ang for (cap, val), ang in by.items() if val == str(display(json.loads(as_is)))}
@@ -117,7 +118,8 @@ def sensitivity(binary, runs, winner, jobs, collect):
             se = math.hypot(e, e0)
             rows.append({"factor": name, "value": val, "cap": cap, "mean_deg": m, "se_deg": e, "n": len(ang),
                          "reference_mean_deg": m0, "reference_se_deg": e0, "reference_n": len(reference.get(cap, [])),
-                         "shift_deg": m - m0, "shift_se_deg": se, "moves": abs(m - m0) > 2 * se})
+                         "shift_deg": m - m0, "shift_se_deg": se, "moves": abs(m - m0) > 2 * se,
+                         "builds": sorted(builds)})
     return rows
 
 
@@ -244,7 +246,7 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, se
                   + "; ".join(f"{label(c)}: {s:.3f}" for c, s in slopes.items())]
     if sens:
         lines += ["", f"**Sensitivity of the winner** (one factor changed, {SENSITIVITY_SEEDS} seeds each; "
-                  "it moves a cap's angle when the shift exceeds 2 SE):", "",
+                  f"it moves a cap's angle when the shift exceeds 2 SE; build of these runs: {', '.join(sens[0]['builds'])}):", "",
                   "| factor | M_lim (m g r) | as is | changed | shift | moves |", "| --- | --- | --- | --- | --- | --- |"]
         for r in sens:
             lines.append(f"| {r['factor']} = {r['value']} | {r['cap']} | {r['reference_mean_deg']:.1f} +- "
