@@ -181,6 +181,8 @@ private:
             c.points = 0;
         }
     }
+    /// Contact c's entry in the pair table: particle pairs, or particle-wall pairs.
+    const PairLaw& pairLaw(const Contact& c, bool wall) const { return wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair]; }
     /// The energy contact c's springs held when it parted (0 if it was not touching).
     double partingEnergy(const Contact& c, size_t u) const;
     /// Records an overlap beyond the limit, for the report after the pass.

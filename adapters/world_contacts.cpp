@@ -289,7 +289,7 @@ RollingContactParams World::rollingParams(const Contact& c, int i, int j, double
     const auto aboutContact = [&](int q) { return p_.inertia[q] + p_.mass[q] * p_.radius[q] * p_.radius[q]; };
     const double r_r = rollingRadius(p_.radius[j], wall ? INFINITY : p_.radius[i]);
     const double i_r = rollingInertia(aboutContact(j), wall ? INFINITY : aboutContact(i));
-    const PairLaw& pl = wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair];
+    const PairLaw& pl = pairLaw(c, wall);
     return rollingContactParams(law_.rolling, pl.k_n, pl.mu_r, law_.eta_r, law_.f_r, r_r, i_r, f_n);
 }
 

@@ -50,7 +50,7 @@ double World::partingEnergy(const Contact& c, size_t u) const
     // The Hertz/Mindlin springs stiffen with the contact radius, which is zero at parting.
     if (!c.touching || law_.normal == NormalModel::hertz) return 0.0;
     const bool wall = u >= contacts_.particle.size();
-    const PairLaw& pl = wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair];
+    const PairLaw& pl = pairLaw(c, wall);
     // Each point of a two-point manifold carries half the pair's springs (world_contacts.cpp).
     const double k_t = (c.points > 1 ? 0.5 : 1.0) * pl.kappa * pl.k_n;
     double e = 0.0;
