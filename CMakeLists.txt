@@ -266,4 +266,6 @@ if(OREHOLD_BUILD_TESTS)
                                    ${CMAKE_BINARY_DIR}/roll_study_test)
   # tools/calibration_study.py's rule (ranking, 2-SE ties, the Fig. 5 slope) on made-up statistics.
   add_test(NAME calibration_study COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/calibration_study_test.py ${PROJECT_SOURCE_DIR})
+  # tools/paper_analysis.py (the report's statistics, Janssen, tilt increments) with known answers.
+  add_test(NAME paper_analysis COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/paper_analysis_test.py ${PROJECT_SOURCE_DIR})
 endif()

@@ -1,5 +1,5 @@
-"""tools/calibration_study.py's analysis with known answers: the weighted slope and its standard
-error, the ranking by distance from the paper's angles, the 2-SE tie, and the rule's three ways
+"""tools/calibration_study.py's analysis with known answers (the weighted slope is
+paper_analysis's, tested in paper_analysis_test.py): the ranking by distance from the paper's angles, the 2-SE tie, and the rule's three ways
 to decide (no tie; a tie decided by the Fig. 5 slope; a tie left undecided without it)."""
 import math
 import os
@@ -15,15 +15,6 @@ def near(what, got, want, tol):
     if not abs(got - want) <= tol:
         fails.append(f"{what}: {got} (want {want} +- {tol})")
 
-
-# A line 2 x + 1 through points of equal SE: slope 2; SE of the slope sqrt(se^2 / Sxx).
-xs = [10, 20, 30, 40]
-slope, se = cs.weighted_slope(xs, [2 * x + 1 for x in xs], [0.5] * 4)
-near("slope", slope, 2.0, 1e-12)
-near("slope SE", se, math.sqrt(0.25 / 500.0), 1e-12)
-# An outlier with a huge SE barely moves the weighted slope.
-slope, _ = cs.weighted_slope(xs + [50], [2 * x + 1 for x in xs] + [1000.0], [0.5] * 4 + [1e6])
-near("weighted slope ignores an uncertain point", slope, 2.0, 1e-6)
 
 A, B, C = ("paper_reduced", "spring", 0.824), ("paper_literal", "spring", 0.385), ("paper_reduced", "spring_dashpot", 0.385)
 stats = {A: {"0.5": (23.0, 1.0, 12), "2.5": (29.0, 1.0, 12)},   # D = 2 + 6 = 8, SE sqrt 2

@@ -243,14 +243,20 @@ TEST_CASE("--set overrides are checked like the file, and named as such")
     std::remove(path.c_str());
 }
 
-TEST_CASE("every shipped scenario file loads")
+TEST_CASE("every shipped scenario file loads, and so does its copy as run")
 {
     // All of them, so that a new check cannot leave one behind (the polygon scenarios once were).
+    // `run` reads the scenario back from its run folder's copy, which has no base file: a key the
+    // base gave that does not apply must not be in it (the polygon scenarios once failed there).
     int files = 0;
     for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(OREHOLD_SOURCE_DIR) + "/scenarios")) {
         if (e.path().extension() != ".toml") continue;
         INFO(e.path().string());
-        CHECK_NOTHROW(loadScenario(e.path().string(), {}));
+        std::string resolved;
+        CHECK_NOTHROW(loadScenario(e.path().string(), {}, &resolved));
+        const std::string copy = writeTempScenario(resolved);
+        CHECK_NOTHROW(loadScenario(copy, {}));
+        std::remove(copy.c_str());
         ++files;
     }
     CHECK(files >= 20);
@@ -263,10 +269,18 @@ TEST_CASE("a key inherited from a base that does not apply here is ignored; writ
     const std::string base = writeTempScenario("[particles]\ncount = 50\n[contact]\nrolling = \"paper_reduced\"\nrolling_limit = 2.5\n");
     const std::string name = std::filesystem::path(base).filename().string();
     const std::string derived = writeTempScenario("base = \"" + name + "\"\n[contact]\nrolling = \"none\"\n");
-    CHECK_NOTHROW(loadScenario(derived, {}));
+    std::string resolved;
+    CHECK_NOTHROW(loadScenario(derived, {}, &resolved));
+    CHECK(resolved.find("rolling_limit") == std::string::npos);  // the copy as run leaves it out
     const std::string own = writeTempScenario("base = \"" + name + "\"\n[contact]\nrolling = \"none\"\nrolling_limit = 1.0\n");
     CHECK(errorOf(own).rfind(own + ":4: contact.rolling_limit: valid only with", 0) == 0);
     CHECK_THROWS_WITH_AS(loadScenario(derived, {"contact.rolling_limit=1.0"}), doctest::Contains("valid only with"), InputError);
+    // A --set of the choice passes over the file's own key too (a command line cannot delete
+    // it), and the copy as run leaves it out; a --set of the key itself is still refused.
+    CHECK_NOTHROW(loadScenario(base, {"contact.rolling=\"none\""}, &resolved));
+    CHECK(resolved.find("rolling_limit") == std::string::npos);
+    CHECK_THROWS_WITH_AS(loadScenario(base, {"contact.rolling=\"none\"", "contact.rolling_limit=1.0"}),
+                         doctest::Contains("valid only with"), InputError);
     for (const std::string& f : {base, derived, own}) std::remove(f.c_str());
 }
 

@@ -143,19 +143,6 @@ def group(runs, key_of):
     return out, missing
 
 
-def weighted_slope(xs, means, ses):
-    """Slope of the weighted least-squares line (weights 1/SE^2) and its standard error."""
-    w = [1.0 / s ** 2 if s and math.isfinite(s) and s > 0 else 0.0 for s in ses]
-    sw = sum(w)
-    if sw == 0 or len(xs) < 2:
-        return float("nan"), float("nan")
-    mx = sum(wi * x for wi, x in zip(w, xs)) / sw
-    my = sum(wi * y for wi, y in zip(w, means)) / sw
-    sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(w, xs))
-    slope = sum(wi * (x - mx) * (y - my) for wi, x, y in zip(w, xs, means)) / sxx
-    return slope, math.sqrt(1.0 / sxx)
-
-
 def rank(stats):
     """stats: {combo: {cap: (mean, se, n)}} -> rows sorted by D, each with its tie flag."""
     rows = []
@@ -367,7 +354,7 @@ def main():
         caps = []
         for cap in CAPS:
             pts = sorted((float(str(f).split()[0]), *pa.mean_se(ang), len(ang)) for (c, f), ang in by.items() if c == cap)
-            slope, slope_se = weighted_slope([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts])
+            slope, slope_se = pa.weighted_slope([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts])
             caps.append(slope)
             sweeps.setdefault(combo, {})[cap] = {"points": pts, "slope": slope, "slope_se": slope_se}
         slopes[combo] = sum(caps) / len(caps)

@@ -50,15 +50,47 @@ def linear_fit(xs, ys):
     return slope, my - slope * mx
 
 
+def weighted_slope(xs, means, ses):
+    """Slope of the weighted least-squares line (weights 1/SE^2) and its standard error."""
+    w = [1.0 / s ** 2 if s and math.isfinite(s) and s > 0 else 0.0 for s in ses]
+    sw = sum(w)
+    if sw == 0 or len(xs) < 2:
+        return float("nan"), float("nan")
+    mx = sum(wi * x for wi, x in zip(w, xs)) / sw
+    my = sum(wi * y for wi, y in zip(w, means)) / sw
+    sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(w, xs))
+    slope = sum(wi * (x - mx) * (y - my) for wi, x, y in zip(w, xs, means)) / sxx
+    return slope, math.sqrt(1.0 / sxx)
+
+
+def sd(values):
+    """The per-seed scatter: sample standard deviation (nan below two values)."""
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    m, se = mean_se(values)
+    return se * math.sqrt(len(values)) if len(values) > 1 else float("nan")
+
+
 def janssen_sigma_z(gamma, c1, k0, z):
     """Janssen's vertical stress at depth z (Pa): gamma/(C1 K0) (1 - exp(-C1 K0 z))."""
-    return gamma / (c1 * k0) * (1.0 - math.exp(-c1 * k0 * max(z, 0.0)))
+    a = c1 * k0
+    if a < 1e-12:  # no wall friction mobilised (or no lateral stress): the weight alone, gamma z
+        return gamma * max(z, 0.0)
+    return gamma / a * (1.0 - math.exp(-a * max(z, 0.0)))
 
 
-def static_analysis(run, phi_w_deg, phi_i_deg, repose_deg, width_m, thickness_m=1.0):
-    """DEM pressures of a settled box next to Janssen (K0 from phi_i and from the repose angle)
-    and the classification-rule line; K(z) and the mobilised wall friction by depth."""
+def ratio(a, b):
+    """a / b, nan where b is 0 (a wall that carries nothing, in a small or locked box)."""
+    return a / b if b != 0 else float("nan")
+
+
+def static_analysis(run, repose_deg):
+    """DEM pressures of a settled box next to Janssen (K0 from the particle friction phi_i and
+    from the repose angle) and the classification-rule line; K(z) and the mobilised wall friction
+    by depth. The friction angles, the box width and the thickness are the run's own."""
     s = summary(run)
+    sc = s["scenario"]
+    phi_w_deg, phi_i_deg = sc["contact"]["friction_wall_deg"], sc["contact"]["friction_particle_deg"]
+    width_m, thickness_m = sc["container"]["width_m"], sc["sensors"]["thickness_m"]
     r = s["results"]
     g = s["scenario"]["gravity_m_s2"]
     h = r["surface_height_m"]
@@ -96,6 +128,15 @@ def static_analysis(run, phi_w_deg, phi_i_deg, repose_deg, width_m, thickness_m=
     bottom_jr = janssen_sigma_z(gamma, c1, k0_repose, h)
     side_jr = sum(b["janssen_side_repose_pa"] for b in side) / len(side)
     finite = lambda xs: [x for x in xs if math.isfinite(x)]
+    k_meas = sum(finite([b["K"] for b in side])) / max(1, len(finite([b["K"] for b in side])))
+    mobilised = sum(finite([b["mobilised"] for b in side])) / max(1, len(finite([b["mobilised"] for b in side])))
+    # Janssen's formula itself, tested: the K and the wall friction it assumes replaced by the
+    # ones this run mobilised (K = sigma_y / sigma_z, mu_w = tan(phi_w) x the mobilised fraction).
+    c1_meas = 2.0 * mobilised * math.tan(math.radians(phi_w_deg)) / width_m
+    for b in side:
+        b["janssen_side_measured_pa"] = k_meas * janssen_sigma_z(gamma, c1_meas, k_meas, b["z"])
+    side_jm = sum(b["janssen_side_measured_pa"] for b in side) / len(side)
+    rms_jm = math.sqrt(sum((b["janssen_side_measured_pa"] - b["normal_pa"]) ** 2 for b in side) / len(side))
     weight = r["weight_n_m"]
     walls = {w["name"]: w for w in r["walls"]}
     return {
@@ -104,10 +145,11 @@ def static_analysis(run, phi_w_deg, phi_i_deg, repose_deg, width_m, thickness_m=
         "janssen_bottom_pa": bottom_j, "janssen_side_mean_pa": side_j,
         "janssen_bottom_repose_pa": bottom_jr, "janssen_side_mean_repose_pa": side_jr,
         "hydrostatic_bottom_pa": gamma * h,
-        "ratio_bottom": bottom_dem / bottom_j, "ratio_side": side_dem / side_j,
-        "ratio_bottom_repose": bottom_dem / bottom_jr, "ratio_side_repose": side_dem / side_jr,
-        "lateral_ratio_K": sum(finite([b["K"] for b in side])) / max(1, len(finite([b["K"] for b in side]))),
-        "wall_friction_mobilised": sum(finite([b["mobilised"] for b in side])) / max(1, len(finite([b["mobilised"] for b in side]))),
+        "ratio_bottom": ratio(bottom_dem, bottom_j), "ratio_side": ratio(side_dem, side_j),
+        "ratio_bottom_repose": ratio(bottom_dem, bottom_jr), "ratio_side_repose": ratio(side_dem, side_jr),
+        "lateral_ratio_K": k_meas, "wall_friction_mobilised": mobilised,
+        "ratio_bottom_measured": ratio(bottom_dem, janssen_sigma_z(gamma, c1_meas, k_meas, h)),
+        "ratio_side_measured": ratio(side_dem, side_jm), "side_rms_error_measured": ratio(rms_jm, side_dem),
         "force_balance": r["force_balance"],
         "bottom_share_of_weight": walls["bottom"]["normal_force_n_m"] / weight,
         "side_profile": side, "bottom_profile": bottom,

@@ -35,16 +35,18 @@ def copy_picture(run, dst):
 
 
 def fig5(out, sweeps, paper):
-    fig, axes = plt.subplots(1, len(sweeps), figsize=(5 * len(sweeps), 4), sharey=True)
+    fig, axes = plt.subplots(1, len(sweeps), figsize=(5.5 * len(sweeps), 4.2), sharey=True)
     for ax, (reading, by_mlim) in zip(axes, sweeps.items()):
         for m_lim, d in by_mlim.items():
-            xs = [p[0] for p in d["points"]]
-            ys = [p[1] for p in d["points"]]
-            ax.plot(xs, ys, "o-", label=f"M_lim = {m_lim} m g r (slope {d['slope_deg_per_deg']:.2f})")
+            pts = d["points"]
+            ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] if math.isfinite(p[2]) else 0 for p in pts],
+                        fmt="o-", capsize=3, label=f"M_lim = {m_lim} m g r (slope {d['slope_deg_per_deg']:.2f} +- "
+                        f"{fmt(d['slope_se'], 2)})")
         ax.axhspan(*paper["repose_range"], color="0.9", label="paper: 25-35 deg")
-        ax.set_title(reading)
+        ax.plot([10, 45], [25, 35], "k--", lw=0.8, label="the paper's trend (slope 0.29)")
+        ax.set_title(reading, fontsize=9)
         ax.set_xlabel("inter-particle friction angle (deg)")
-    axes[0].set_ylabel("repose angle (deg)")
+    axes[0].set_ylabel("repose angle (deg), mean +- SE")
     finish(fig, axes, os.path.join(out, "fig5_repose_vs_friction.png"))
 
 
@@ -70,6 +72,8 @@ def fig7(out, statics):
         row[1].plot([p["janssen_side_pa"] / 1e3 for p in s], z, color="C1", label="Janssen, K0 = 1 - sin 34")
         row[1].plot([p["janssen_side_repose_pa"] / 1e3 for p in s], z, color="C2", ls="--", label="Janssen, K0 from repose")
         row[1].plot([p["rule_side_pa"] / 1e3 for p in s], z, color="k", ls=":", label="rule: rho g (1 - sin psi)(h - z)")
+        row[1].plot([p["janssen_side_measured_pa"] / 1e3 for p in s], z, color="C3", ls="-.",
+                    label="Janssen, K and wall friction measured in the run")
         row[1].invert_yaxis()
         row[1].set_xlabel("side-wall pressure (kPa)")
         row[1].set_ylabel("depth below the surface (mm)")
@@ -77,18 +81,20 @@ def fig7(out, statics):
     finish(fig, axes.flatten(), os.path.join(out, "fig7_pressure_profiles.png"), legend_size=7)
 
 
-def fig8(out, statics):
+def fig8(out, static_stats):
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     for ax, (key, jkey, title) in zip(axes, (("bottom_mean_pa", "janssen_bottom_pa", "(a) bottom"),
                                             ("side_mean_pa", "janssen_side_mean_pa", "(b) side walls"))):
-        names, vals = [], []
-        for fill, st in statics.items():
+        names, vals, errs = [], [], []
+        for fill, st in static_stats.items():
             names.append(f"DEM {fill}")
-            vals.append(st[key] / 1e3)
+            vals.append(st[key]["mean"] / 1e3)
+            errs.append(st[key]["se"] / 1e3 if math.isfinite(st[key]["se"]) else 0)
         names.append("Janssen")
-        vals.append(next(iter(statics.values()))[jkey] / 1e3)
-        ax.bar(names, vals, color=["C0", "C4", "C1"][: len(vals)])
-        ax.set_title(f"mean pressure, {title}")
+        vals.append(static_stats["layers"][jkey]["mean"] / 1e3)
+        errs.append(0)
+        ax.bar(names, vals, yerr=errs, capsize=4, color=["C0", "C4", "C1"][: len(vals)])
+        ax.set_title(f"mean pressure, {title} (mean +- SE over seeds)")
         ax.set_ylabel("kPa")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig8_mean_pressure.png"), dpi=110)
@@ -132,14 +138,14 @@ def fig_k(out, statics):
     finish(fig, axes, os.path.join(out, "fig_k_and_friction.png"))
 
 
-def write_figures(out, R, main_stats, sweeps, statics, tilts, paper):
-    copy_picture(R("repose_main_m0.0_s1"), os.path.join(out, "fig3_repose_plain_discs.png"))
-    copy_picture(R("repose_main_m0.5_s1"), os.path.join(out, "fig4a_repose_mlim_0.5.png"))
-    copy_picture(R("repose_main_m2.5_s1"), os.path.join(out, "fig4b_repose_mlim_2.5.png"))
-    copy_picture(R("static_layers"), os.path.join(out, "fig6_static_forces.png"))
+def write_figures(out, R, sweeps, statics, static_stats, tilts, paper):
+    copy_picture(R("repose_plain_s1"), os.path.join(out, "fig3_repose_plain_discs.png"))
+    copy_picture(R("repose_r0_f34_m0.5_s1"), os.path.join(out, "fig4a_repose_mlim_0.5.png"))
+    copy_picture(R("repose_r0_f34_m2.5_s1"), os.path.join(out, "fig4b_repose_mlim_2.5.png"))
+    copy_picture(R("static_layers_s1"), os.path.join(out, "fig6_static_forces.png"))
     fig5(out, sweeps, paper)
     fig7(out, statics)
-    fig8(out, statics)
+    fig8(out, static_stats)
     fig9(out, tilts)
     fig_k(out, statics)
 
@@ -148,85 +154,117 @@ def fmt(x, d=1):
     return "n/a" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{d}f}"
 
 
-def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings, default_reading, extra=()):
+def pm(d, digits=1, scale=1.0):
+    """'mean +- SE' of a {mean, se} dict (values times scale)."""
+    return f"{fmt(d['mean'] * scale, digits)} +- {fmt(d['se'] * scale, digits)}"
+
+
+def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilts, paper, readings, default_reading, extra=()):
     L = []
     L.append("# orehold against Yoshikawa, Maeda & Etoh (2007)\n")
-    L.append(f"Mode: **{results['mode']}**; the runs took {results['wall_seconds'] / 60:.1f} min on this machine. "
+    L.append(f"Mode: **{results['mode']}**; the runs took {results['wall_seconds'] / 60:.1f} min on this machine "
+             f"({os.cpu_count()} cores, one run per core). "
              "Every number below is measured in the runs under `runs/`; nothing is copied from the paper "
-             "except the column headed 'paper'.\n")
+             "except the column headed 'paper'. A mean from random packings is given as mean +- standard error "
+             "over the seeds (n seeds); SD is the per-seed scatter.\n")
+    L.append(f"Reading of the paper where it is silent: **{default_reading}** (the default, chosen by the "
+             "calibration study, [calibration.md](calibration.md)); the runner-up is run beside it.\n")
     L.append("## Summary table\n")
     L.append("| quantity | orehold | paper |")
     L.append("| --- | --- | --- |")
-    for m_lim, ref in (("0", "small (no value given)"), ("0.5", "25 deg"), ("2.5", "35 deg")):
-        st = main_stats[m_lim]
-        L.append(f"| repose angle, friction 34 deg, M_lim = {m_lim} m g r | {fmt(st['mean_deg'])} +- {fmt(st['se_deg'])} deg "
-                 f"(n = {st['n']}) | {ref} |")
+    st = main_stats["0"]
+    L.append(f"| repose angle, plain discs (no rolling resistance), friction 34 deg | {fmt(st['mean_deg'])} +- {fmt(st['se_deg'])} deg "
+             f"(n = {st['n']}, SD {fmt(st['sd_deg'])}) | small (no value given) |")
+    for reading, by in by_reading.items():
+        tag = "default" if reading == default_reading else "runner-up"
+        for m_lim, ref in (("0.5", "25 deg"), ("2.5", "35 deg")):
+            st = by[m_lim]
+            L.append(f"| repose angle, friction 34 deg, M_lim = {m_lim} m g r ({tag}) | {fmt(st['mean_deg'])} +- {fmt(st['se_deg'])} deg "
+                     f"(n = {st['n']}, SD {fmt(st['sd_deg'])}) | {ref} |")
     for reading, by in sweeps.items():
-        L.append(f"| Fig. 5 slope ({reading}), M_lim 0.5 / 2.5 | {fmt(by['0.5']['slope_deg_per_deg'], 2)} / "
-                 f"{fmt(by['2.5']['slope_deg_per_deg'], 2)} deg/deg | ~0.29 (25 -> 35 deg over 10 -> 45 deg) |")
-    st = statics["layers"]
-    L.append(f"| DEM / Janssen, mean bottom pressure (poured in layers) | {fmt(st['ratio_bottom'], 2)} | 'slightly higher' (> 1) |")
-    L.append(f"| DEM / Janssen, mean side pressure (poured in layers) | {fmt(st['ratio_side'], 2)} | 'slightly higher' (> 1) |")
-    L.append(f"| force balance (bottom normal + side shear) / weight | {results['force_balance']:.5f} | - |")
+        tag = "default" if reading == default_reading else "runner-up"
+        L.append(f"| Fig. 5 slope ({tag}), M_lim 0.5 / 2.5 (weighted fit) | {fmt(by['0.5']['slope_deg_per_deg'], 2)} +- "
+                 f"{fmt(by['0.5']['slope_se'], 2)} / {fmt(by['2.5']['slope_deg_per_deg'], 2)} +- {fmt(by['2.5']['slope_se'], 2)} deg/deg "
+                 "| ~0.29 (25 -> 35 deg over 10 -> 45 deg) |")
+    st = static_stats["layers"]
+    n = st["ratio_bottom"]["n"]
+    L.append(f"| DEM / Janssen, mean bottom pressure (poured in layers) | {pm(st['ratio_bottom'], 2)} (n = {n}) | 'slightly higher' (> 1) |")
+    L.append(f"| DEM / Janssen, mean side pressure (poured in layers) | {pm(st['ratio_side'], 2)} (n = {n}) | 'slightly higher' (> 1) |")
+    L.append(f"| DEM / Janssen with the K and wall friction measured in the run, bottom / side | {pm(st['ratio_bottom_measured'], 2)} / "
+             f"{pm(st['ratio_side_measured'], 2)} (n = {n}) | - |")
+    L.append(f"| force balance (bottom normal + side shear) / weight | {pm(st['force_balance'], 5)} | - |")
     for deg, inc in sorted(results["tilt_increment_kpa"].items(), key=lambda kv: int(kv[0])):
-        L.append(f"| tilt {deg} deg: mean increment low wall / high wall / bottom | {fmt(inc['low_wall_mean'], 2)} / "
+        L.append(f"| tilt {deg} deg: mean increment low wall / high wall / bottom (one run) | {fmt(inc['low_wall_mean'], 2)} / "
                  f"{fmt(inc['high_wall_mean'], 2)} / {fmt(inc['bottom_mean'], 2)} kPa | Fig. 9 (no numbers) |")
     L.append("")
 
     L.append("## 1. Repose angle by discharge (Figs. 3-5)\n")
-    L.append(f"{results['repose_setup']['particles']} discs of 9 radii 3.0-5.0 mm are poured in 3 layers into a "
+    rs = results["repose_setup"]
+    L.append(f"{rs['particles']} discs of {rs['classes']} radii {rs['radii_mm'][0]:.1f}-{rs['radii_mm'][1]:.1f} mm are poured in {results['repose_setup']['layers']} layers into a "
              f"{results['repose_setup']['width_mm']:.0f} mm wide box; its right "
              "wall is removed; particles leaving over the floor's edge are taken out; when motion stops the "
              "angle is the slope of a line fitted to the tops of the columns (one largest diameter wide) of what "
-             "remains, leaving out 15 % of the heap's width at the crest and at the toe. Each seed is one run; "
-             "the spread is the standard error over seeds.\n")
-    L.append("| M_lim (m g r) | angles (deg) | mean +- SE |")
-    L.append("| --- | --- | --- |")
-    for m_lim, stt in main_stats.items():
-        L.append(f"| {m_lim} | {', '.join(fmt(a) for a in stt['angles_deg'])} | {fmt(stt['mean_deg'])} +- {fmt(stt['se_deg'])} |")
-    L.append("\nPlain discs (Fig. 3 reading: no cap) | M_lim = 0.5 (Fig. 4a) | M_lim = 2.5 (Fig. 4b):\n")
+             "remains, leaving out 15 % of the heap's width at the crest and at the toe. Each seed is one run.\n")
+    L.append("| reading | M_lim (m g r) | angles (deg) | mean +- SE (n) | SD |")
+    L.append("| --- | --- | --- | --- | --- |")
+    rows = [("plain discs", "0", main_stats["0"])] + [(r, m, by[m]) for r, by in by_reading.items() for m in ("0.5", "2.5")]
+    for reading, m_lim, stt in rows:
+        L.append(f"| {reading} | {m_lim} | {', '.join(fmt(a) for a in stt['angles_deg'])} | {fmt(stt['mean_deg'])} +- "
+                 f"{fmt(stt['se_deg'])} ({stt['n']}) | {fmt(stt['sd_deg'])} |")
+    L.append("\nPlain discs (Fig. 3 reading: no cap) | M_lim = 0.5 (Fig. 4a) | M_lim = 2.5 (Fig. 4b), the default reading, seed 1:\n")
     L.append("![plain](fig3_repose_plain_discs.png) ![a](fig4a_repose_mlim_0.5.png) "
              "![b](fig4b_repose_mlim_2.5.png)\n")
-    L.append("Fig. 5, repose angle against friction, for each reading of the cap rule and the slip reset:\n")
+    L.append("Distance to the paper's two angles, D = |mean(0.5) - 25| + |mean(2.5) - 35| (the calibration study's rule):\n")
+    for reading, by in by_reading.items():
+        d = abs(by["0.5"]["mean_deg"] - 25.0) + abs(by["2.5"]["mean_deg"] - 35.0)
+        se = math.hypot(by["0.5"]["se_deg"], by["2.5"]["se_deg"])
+        L.append(f"- {reading}: D = {fmt(d)} +- {fmt(se)} deg.")
+    L.append("\nFig. 5, repose angle against friction (mean +- SE per point; the slope of the weighted fit, "
+             "weights 1/SE^2, with its SE):\n")
     L.append("![fig5](fig5_repose_vs_friction.png)\n")
-    # Which reading is closest to the paper: distance of the two M_lim curves to 25-35 deg at 34 deg.
-    best, best_err = None, float("inf")
     for reading, by in sweeps.items():
-        err = 0.0
-        for m_lim, target in (("0.5", 25.0), ("2.5", 35.0)):
-            pts = by[m_lim]["points"]
-            near = min(pts, key=lambda p: abs(p[0] - 34))
-            err += abs(near[1] - target)
-        L.append(f"- {reading}: at the friction nearest 34 deg, |angle - paper| summed over M_lim 0.5 and 2.5 = {err:.1f} deg; "
-                 f"slopes {fmt(by['0.5']['slope_deg_per_deg'], 2)} and {fmt(by['2.5']['slope_deg_per_deg'], 2)} deg/deg.")
-        if err < best_err:
-            best, best_err = reading, err
-    L.append(f"\nClosest to the paper's two values: **{best}**.\n")
+        phis = [p[0] for p in by["0.5"]["points"]]
+        L.append(f"**{reading}**\n")
+        L.append("| M_lim (m g r) | " + " | ".join(f"{phi} deg" for phi in phis) + " | slope +- SE |")
+        L.append("| --- | " + " | ".join("---" for _ in phis) + " | --- |")
+        for m_lim, d in by.items():
+            L.append(f"| {m_lim} | " + " | ".join(f"{fmt(p[1])} +- {fmt(p[2])} ({p[3]})" for p in d["points"]) +
+                     f" | {fmt(d['slope_deg_per_deg'], 3)} +- {fmt(d['slope_se'], 3)} |")
+        L.append("")
 
     L.append("## 2. Static pressure in the 400 x 450 mm box (Figs. 6-8)\n")
-    L.append(f"{results['static_setup']['particles']} discs, M_lim = 2.5 m g r (the 35-deg repose case), settled. Janssen's curves use the bulk "
+    L.append(f"{results['static_setup']['particles']} discs in a {results['static_setup']['width_mm']:.0f} mm wide box, M_lim = 2.5 m g r "
+             "(the 35-deg repose case), settled. Janssen's curves use the bulk "
              "unit weight measured in the run (particle mass / area below the measured surface), C1 = 2 tan(phi_w)/B, "
-             "K0 = 1 - sin(phi_i) with phi_i = 34 deg and with phi_i = the measured repose angle; the third line is "
+             "K0 = 1 - sin(phi_i) with phi_i = the particle friction angle and with phi_i = the measured repose angle; the third line is "
              "the classification-rule linear pressure rho g (1 - sin psi)(h - z), psi = the measured repose angle. "
              "K(z) = sigma_y / sigma_z with sigma_z(z) from the force balance of the material above z (its weight "
              "less the wall shear above z). Two fillings: all particles released at once from the lattice, and "
-             "poured in 4 layers, each settled before the next.\n")
+             f"poured in {results['static_setup']['layers']} layers, each settled before the next. Janssen's formula is then tested itself: the same "
+             "formula with the run's own mean K and mobilised wall friction (mu_w = tan(phi_w) x the mobilised "
+             "fraction) in place of K0 and tan(phi_w); 'profile error' is the RMS difference from the DEM side "
+             "profile over the mean side pressure. Each entry is mean +- SE over the seeds; the figures show seed 1.\n")
     L.append("![fig6](fig6_static_forces.png)\n")
-    L.append("| filling | surface (mm) | DEM bottom (kPa) | Janssen bottom | ratio | DEM side mean | Janssen side | ratio | "
-             "ratios with K0 from repose | mean K | mobilised wall friction | bottom share of weight | force balance |")
-    L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for fill, s in statics.items():
-        L.append(f"| {fill} | {s['surface_height_m'] * 1e3:.0f} | {s['bottom_mean_pa'] / 1e3:.2f} | {s['janssen_bottom_pa'] / 1e3:.2f} | "
-                 f"{s['ratio_bottom']:.2f} | {s['side_mean_pa'] / 1e3:.2f} | {s['janssen_side_mean_pa'] / 1e3:.2f} | {s['ratio_side']:.2f} | "
-                 f"{s['ratio_bottom_repose']:.2f} / {s['ratio_side_repose']:.2f} | {s['lateral_ratio_K']:.2f} | "
-                 f"{s['wall_friction_mobilised']:.2f} | {s['bottom_share_of_weight']:.3f} | {s['force_balance']:.5f} |")
+    L.append("| filling | n | surface (mm) | DEM bottom (kPa) | Janssen bottom | ratio | DEM side mean | Janssen side | ratio | "
+             "ratios with K0 from repose | mean K | mobilised wall friction | ratios with measured K and friction | profile error | "
+             "bottom share of weight | force balance |")
+    L.append("| --- " * 16 + "|")
+    for fill, s in static_stats.items():
+        L.append(f"| {fill} | {s['ratio_bottom']['n']} | {pm(s['surface_height_m'], 0, 1e3)} | {pm(s['bottom_mean_pa'], 2, 1e-3)} | "
+                 f"{pm(s['janssen_bottom_pa'], 2, 1e-3)} | {pm(s['ratio_bottom'], 2)} | {pm(s['side_mean_pa'], 2, 1e-3)} | "
+                 f"{pm(s['janssen_side_mean_pa'], 2, 1e-3)} | {pm(s['ratio_side'], 2)} | "
+                 f"{pm(s['ratio_bottom_repose'], 2)} / {pm(s['ratio_side_repose'], 2)} | {pm(s['lateral_ratio_K'], 2)} | "
+                 f"{pm(s['wall_friction_mobilised'], 2)} | {pm(s['ratio_bottom_measured'], 2)} / {pm(s['ratio_side_measured'], 2)} | "
+                 f"{pm(s['side_rms_error_measured'], 2)} | {pm(s['bottom_share_of_weight'], 3)} | {pm(s['force_balance'], 5)} |")
     L.append("\n![fig7](fig7_pressure_profiles.png)\n")
     L.append("![fig8](fig8_mean_pressure.png)\n")
     L.append("![K](fig_k_and_friction.png)\n")
 
     L.append("## 3. Tilted box (Fig. 9)\n")
-    L.append("From the settled box (poured in layers), the walls rotate counter-clockwise about the bottom centre "
-             "over 5 s, then hold 1 s; pressures are averaged over the last 0.5 s. The increment is tilted minus a "
+    ts = results["tilt_setup"]
+    L.append(f"From the settled box ({ts['particles']} discs poured in layers), the walls rotate counter-clockwise about the bottom centre "
+             f"over {ts['duration_s']:g} s, then hold {ts['run_after_s']:g} s; pressures are averaged over the last {ts['window_s']:g} s. "
+             "One run per angle. The increment is tilted minus a "
              "run of the same procedure with a 0-deg tilt, so both are measured at the same time after settling. "
              "The left wall is the low wall.")
     if "gravity" in tilts:
@@ -247,11 +285,22 @@ def write_page(out, results, main_stats, sweeps, statics, tilts, paper, readings
         L.append(f"\n![fig9 {method}](fig9_tilt_increments_{method}.png)")
     L.append("")
     L.extend(extra)
+    L.append("\n## Where the time goes\n")
+    L.append("Each experiment's runs, one core per run (the wall time each run's summary.json records); the report "
+             f"ran them {os.cpu_count()} at a time, longest first.\n")
+    L.append("| experiment | runs | core minutes | share |")
+    L.append("| --- | --- | --- | --- |")
+    times = results["core_seconds_by_experiment"]
+    total = sum(t["core_s"] for t in times.values())
+    for exp, t in sorted(times.items(), key=lambda kv: -kv[1]["core_s"]):
+        L.append(f"| {exp} | {t['runs']} | {t['core_s'] / 60:.1f} | {100 * t['core_s'] / total:.0f} % |")
+    L.append(f"| all | {sum(t['runs'] for t in times.values())} | {total / 60:.1f} | 100 % |")
     L.append("\n## Readings where the paper is silent\n")
     for reading, sets in readings.items():
-        L.append(f"- {reading}: `{' '.join(sets)}`" + (" (default)" if reading == default_reading else ""))
+        L.append(f"- {reading}: " + (f"`{' '.join(sets)}`" if sets else "the scenarios as shipped") +
+                 (" (default)" if reading == default_reading else " (runner-up)"))
     L.append("- Tilt: walls rotate about the bottom centre; `method = \"gravity\"` rotates gravity instead.")
-    L.append("- Radii 3.0-5.0 mm (scenarios/paper/README.md), density 3000 kg/m3, nu = 0.3, K_t/K_n = 2(1-nu)/(2-nu), "
+    L.append("- Radii 3.0-5.0 mm (scenarios/paper/README.md), density 3000 kg/m3, nu = 0.3, "
              "tangential damping critical (zeta_t = 1).")
     with open(os.path.join(out, "index.md"), "w") as f:
         f.write("\n".join(L) + "\n")

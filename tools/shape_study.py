@@ -24,8 +24,9 @@ def families():
     out = {}
     for m in DISC_MLIMS:
         name = "disc" if m == 0 else f"disc_cap_{m:g}"
-        rolling = 'contact.rolling="none"' if m == 0 else 'contact.rolling="paper_reduced"'
-        out[name] = ("paper/repose.toml", "paper/static_box.toml", [rolling, f"contact.rolling_limit={m}"])
+        # Capped: the scenarios' reading of the cap; uncapped: no rolling resistance at all.
+        sets = ['contact.rolling="none"'] if m == 0 else [f"contact.rolling_limit={m}"]
+        out[name] = ("paper/repose.toml", "paper/static_box.toml", sets)
     for name, sets in POLYGONS.items():
         out[name] = ("shapes/repose_polygons.toml", "shapes/static_polygons.toml", sets)
     out["polygon_irregular"] = ("shapes/irregular_polygons.toml", "shapes/static_polygons.toml",
@@ -44,8 +45,10 @@ def plan(quick):
     jobs = []
     for fam, (rep, st, sets) in families().items():
         for seed in seeds:
-            jobs.append((f"shape_repose_{fam}_s{seed}", rep, sets + repose_size + [f"seed={seed}"]))
-        jobs.append((f"shape_static_{fam}", st, sets + static_size + ['output.color_by="force"']))
+            jobs.append({"name": f"shape_repose_{fam}_s{seed}", "scenario": rep, "sets": sets + repose_size + [f"seed={seed}"],
+                         "exp": "shape_repose", "family": fam, "seed": seed})
+        jobs.append({"name": f"shape_static_{fam}", "scenario": st, "sets": sets + static_size + ['output.color_by="force"'],
+                     "exp": "shape_static", "family": fam})
     return jobs
 
 
@@ -62,11 +65,11 @@ def analyse(R, jobs, repose_for_k0):
     fams = families()
     out = {}
     for fam in fams:
-        angles = [pa.summary(R(n))["results"]["surface_fit"]["angle_deg"] for (n, _, _) in jobs
-                  if n.startswith(f"shape_repose_{fam}_s")]
+        angles = [pa.summary(R(j["name"]))["results"]["surface_fit"]["angle_deg"] for j in jobs
+                  if j["exp"] == "shape_repose" and j["family"] == fam]
         m, se = pa.mean_se(angles)
-        st_run = R(f"shape_static_{fam}")
-        st = pa.static_analysis(st_run, 30.0, 34.0, repose_for_k0, 0.4)
+        st_run = R(next(j["name"] for j in jobs if j["exp"] == "shape_static" and j["family"] == fam))
+        st = pa.static_analysis(st_run, repose_for_k0)
         out[fam] = {"repose_angle_deg": m, "repose_angle_se_deg": se, "angles_deg": angles,
                     "janssen_ratio_bottom": st["ratio_bottom"], "janssen_ratio_side": st["ratio_side"],
                     "particle_steps_per_s": pa.summary(st_run)["timings"]["particle_steps_per_s"],

@@ -127,7 +127,7 @@ bool usedHere(Section& s, const ContactParameter& p, const ContactLawDef& c)
             names.push_back(used_by.substr(a, b - a));
         }
         if (std::find(names.begin(), names.end(), c.*ch.value) != names.end()) return true;
-        s.onlyWhen(p.key, fmt::format("{} = \"{}\"", slot, fmt::join(names, "\" or \"")));
+        s.onlyWhen(p.key, fmt::format("{} = \"{}\"", slot, fmt::join(names, "\" or \"")), ch.key);
         return false;
     }
     return true;
@@ -190,7 +190,7 @@ void readParticles(Section s, ScenarioDef& sc)
         sh.angularity = s.number("angularity", sh.angularity, 0.0, 0.9, "[0, 0.9]");
         sh.polygon_fraction = s.number("polygon_fraction", sh.polygon_fraction, 0.0, 1.0, "[0, 1]");
     } else {
-        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"");
+        for (const char* k : {"polygon", "sides", "elongation", "angularity", "polygon_fraction"}) s.onlyWhen(k, "shape = \"polygon\"", "shape");
     }
     sh.body = s.choiceOf("body", sh.body);
     if (sh.body == Body::sphere && sh.shape == ShapeKind::polygon)
@@ -200,7 +200,7 @@ void readParticles(Section s, ScenarioDef& sc)
     f.method = s.choiceOf("fill", f.method);
     if (f.method == FillMethod::pour) {
         // [pour] says how much: its mass or level.
-        for (const char* k : {"count", "fill_height", "layers", "fill_top", "fill_region"}) s.onlyWhen(k, "fill = \"lattice\" or \"layers\"");
+        for (const char* k : {"count", "fill_height", "layers", "fill_top", "fill_region"}) s.onlyWhen(k, "fill = \"lattice\" or \"layers\"", "fill");
         if (sh.shape != ShapeKind::disc) s.fail("fill", "\"pour\" pours discs only (allowed with shape = \"disc\")");
         if (sh.body == Body::sphere) s.fail("fill", "\"pour\" pours discs only, not yet spheres (allowed with body = \"sphere\": lattice, layers)");
     } else {
@@ -273,7 +273,7 @@ void readContainer(Section s, ContainerDef& c, const std::vector<NamedMaterial>&
         c.top = s.flag("top", c.top);
         s.onlyWhen("walls", "type = \"segments\"");
     } else {
-        for (const char* k : {"width", "height", "top"}) s.onlyWhen(k, "type = \"box\"");
+        for (const char* k : {"width", "height", "top"}) s.onlyWhen(k, "type = \"box\"", "type");
     }
     if (c.type != ContainerType::hold) {
         for (const char* k : kHoldDimensionKeys) s.onlyWhen(k, "type = \"hold\"");
@@ -442,6 +442,21 @@ void absoluteMotionFile(toml::table& root, const Origins& origins)
     file = std::filesystem::absolute(dir / file).lexically_normal().string();
 }
 
+/// The merged table as TOML, less the inherited keys the reader passed over: read back on its
+/// own (the run folder's copy, `resume`), it has no base to inherit them from.
+std::string resolvedToml(toml::table root, const Origins& origins)
+{
+    for (const std::string& key : origins.ignored) {
+        toml::table* t = &root;
+        size_t a = 0;
+        for (size_t b; t && (b = key.find('.', a)) != std::string::npos; a = b + 1) t = (*t)[key.substr(a, b - a)].as_table();
+        if (t) t->erase(key.substr(a));
+    }
+    std::ostringstream out;
+    out << root << "\n";
+    return out.str();
+}
+
 } // namespace
 
 ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>& overrides,
@@ -452,12 +467,6 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     toml::table root = parseWithBase(path, 0, *origins);
     for (const std::string& kv : overrides) applyOverride(root, path, kv, *origins);
     absoluteMotionFile(root, *origins);
-    if (resolved_toml) {
-        std::ostringstream out;
-        out << root << "\n";
-        *resolved_toml = out.str();
-    }
-
     ScenarioDef sc;
     sc.file = path;
     Section top(&root, "", origins);
@@ -506,6 +515,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     } catch (const InputError& e) {
         throw InputError(fmt::format("{}: {}", path, e.what()));
     }
+    if (resolved_toml) *resolved_toml = resolvedToml(root, *origins);
     return sc;
 }
 

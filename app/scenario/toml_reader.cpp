@@ -290,7 +290,16 @@ std::vector<std::string> Section::keys()
     return out;
 }
 
-void Section::onlyWhen(const char* key, const std::string& when) { only_when_[key] = when; }
+void Section::onlyWhen(const char* key, const std::string& when, const char* choice)
+{
+    only_when_[key] = OnlyWhen{when, choice ? choice : ""};
+}
+
+bool Section::overridden(const std::string& name) const
+{
+    const std::string w = where(fullKey(name.c_str()));
+    return w.size() >= 8 && w.compare(w.size() - 8, 8, " (--set)") == 0;
+}
 
 bool Section::inherited(const std::string& name) const
 {
@@ -306,7 +315,13 @@ std::pair<std::string, std::string> Section::firstUnknown(bool near_absent_only)
         const std::string name(k.str());
         if (asked_.count(name)) continue;
         // A key a base file gave that does not apply with this file's choices is the base's business.
-        if (!near_absent_only && only_when_.count(name) && inherited(name)) continue;
+        const auto when = only_when_.find(name);
+        const bool passed_over = when != only_when_.end() &&
+                                 (inherited(name) || (!when->second.choice.empty() && overridden(when->second.choice) && !overridden(name)));
+        if (!near_absent_only && passed_over) {
+            origins_->ignored.insert(fullKey(name.c_str()));
+            continue;
+        }
         std::string near;
         for (const std::string& a : asked_) {
             const int d = editDistance(name, a);
@@ -322,7 +337,7 @@ std::string Section::unknownKeyMessage(const std::string& name, const std::strin
 {
     const std::string head = fmt::format("{}: {}", where(fullKey(name.c_str())), fullKey(name.c_str()));
     const auto when = only_when_.find(name);
-    if (when != only_when_.end()) return fmt::format("{}: valid only with {}", head, when->second);
+    if (when != only_when_.end()) return fmt::format("{}: valid only with {}", head, when->second.when);
     if (!near.empty()) return fmt::format("{}: unknown key (did you mean {}?)", head, near);
     return fmt::format("{}: unknown key (known keys here: {})", head, fmt::join(asked_, ", "));
 }

@@ -21,6 +21,9 @@ namespace oh {
 struct Origins {
     std::string file;                          ///< the scenario given on the command line
     std::map<std::string, std::string> where;  ///< "particles.count" -> "base.toml:12"
+    /// Keys a base file gave that do not apply with this file's choices: the reader passes over
+    /// them, and the scenario as run (the run folder's copy) leaves them out.
+    mutable std::set<std::string> ignored;
 
     /// Records every key of `t` (from `file`) under `prefix`, replacing earlier records.
     void record(const toml::table& t, const std::string& prefix, const std::string& from);
@@ -67,10 +70,14 @@ public:
     std::vector<std::string> keys();
 
     /// `key` is valid in this table, but only `when` (e.g. "shape = \"polygon\""), which does not
-    /// hold here: finish() says so, rather than "unknown key".
-    void onlyWhen(const char* key, const std::string& when);
+    /// hold here: finish() says so, rather than "unknown key". `choice` (may be null): the key of
+    /// this table that decides it; a --set of that choice passes over the file's own `key`, as a
+    /// base file's is passed over (a command line can change a choice, but not delete a key).
+    void onlyWhen(const char* key, const std::string& when, const char* choice = nullptr);
     /// Whether the key came from a base file (not the scenario given, nor --set).
     bool inherited(const std::string& name) const;
+    /// Whether the key came from --set.
+    bool overridden(const std::string& name) const;
 
     /// Fails on any key that nobody asked for, listing the known ones (and the nearest, as
     /// "did you mean"), or saying in which context it would be valid.
@@ -97,7 +104,11 @@ private:
     std::string unknownKeyMessage(const std::string& name, const std::string& near) const;
 
     std::set<std::string> asked_;
-    std::map<std::string, std::string> only_when_; ///< key -> the context in which it is valid
+    struct OnlyWhen {
+        std::string when;   ///< the context in which the key is valid
+        std::string choice; ///< the key of this table that decides it ("" if none is named)
+    };
+    std::map<std::string, OnlyWhen> only_when_;
 };
 
 } // namespace oh
