@@ -30,9 +30,17 @@ changed at a time, both caps, 8 seeds each: the fill released at once (particles
 "lattice") instead of poured in 3 layers, and the tangential dashpot at 0.3 of critical instead
 of 1. A factor moves a cap's angle when |mean(changed) - mean(as is)| exceeds 2 SEs of the
 difference, sqrt(SE_1^2 + SE_2^2); the reference runs are part of the same sweep (same build).
+Phase `heap` (after the decision; it changes nothing in it): the per-seed scatter against heap
+size. The winner at M_lim 2.5, 8 seeds each, 1200, 2400 and 4800 discs in geometrically similar
+boxes (width and height x sqrt(N / 1200): 250 x 400, 354 x 566, 500 x 800 mm), so that each heap's
+flank spans its box as the paper's does. Both angle measures: the column-top line
+(surface_fit) and the sampled-flank line of Lethe and Ai et al. (surface_sampled). The rule,
+fixed before the runs: the steadier measure is the one with the smaller SD summed over the three
+sizes; the scatter falls with size when SD(1200) - SD(4800) exceeds 2 SE of that difference, the
+SE of an SD from n seeds taken as SD / sqrt(2 (n - 1)).
 Writes OUT/calibration.md and OUT/calibration.json (and a figure where matplotlib is installed).
 
-  tools/calibration_study.py [--phase combos|fig5|sensitivity] [--seeds N] [--jobs N] [--runs DIR] [--out DIR]
+  tools/calibration_study.py [--phase combos|fig5|sensitivity|heap] [--seeds N] [--jobs N] [--runs DIR] [--out DIR]
                              [--bin PATH] [--analyse-only]
 """
 import argparse
@@ -61,10 +69,16 @@ FIG5_FRICTIONS = [10, 15, 20, 25, 30, 34, 40, 45]
 # default (paper_reduced, spring) until the 12-seed study put it out of the tie (README).
 DEFAULT = ("paper_literal", "spring_dashpot", round(RATIOS["mindlin"], 3))
 ANGLE_KEY = "surface_fit.angle_deg"
+# A run that missed its scenario's [[expect]] finished all the same: its numbers count.
+FINISHED = ("ok", "expectation_failed")
 # Phase sensitivity: (name, key, the value as is, the changed values); 8 seeds each.
 SENSITIVITY = [("fill", "particles.fill", '"layers"', ['"lattice"']),
                ("tangential damping", "contact.tangential_damping_ratio", "1.0", ["0.3"])]
 SENSITIVITY_SEEDS = 8
+# Phase heap: (particles, box width, box height), geometrically similar; 8 seeds, M_lim 2.5.
+HEAP_SIZES = [(1200, '"250 mm"', '"400 mm"'), (2400, '"354 mm"', '"566 mm"'), (4800, '"500 mm"', '"800 mm"')]
+HEAP_MEASURES = {"column tops": ANGLE_KEY, "sampled flank": "surface_sampled.angle_deg"}
+HEAP_SEEDS = 8
 
 
 def sweep_args(phase, combo_values=None):
@@ -87,7 +101,7 @@ def run_sweep(binary, folder, vary, seeds, jobs, collect):
     if collect:
         cmd.append("--collect")
     res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if res.returncode not in (0, 1, 3):  # 1, 3: a run failed or is not finished; its row says so
+    if res.returncode not in (0, 1, 3, 5):  # 1, 3: a run failed or is not finished; 5: an expectation failed
         sys.exit(f"sweep failed ({res.returncode}): {res.stdout[-2000:]}")
     with open(os.path.join(folder, "sweep.json")) as f:
         return json.load(f)
@@ -123,6 +137,35 @@ def sensitivity(binary, runs, winner, jobs, collect):
     return rows
 
 
+def heap_sizes(binary, runs, winner, jobs, collect):
+    """Phase heap: {"sizes": [{particles, width, height, measures: {name: {mean, se, sd, sd_se, n,
+    r_squared}}}], "steadier": name, "falls": {name: bool}} (the rule in the docstring)."""
+    base = [(k, [v]) for (k, _), v in zip(CHOICES, _combo_values(winner))] + [("contact.rolling_limit", ["2.5"])]
+    sizes = []
+    for n, width, height in HEAP_SIZES:
+        vary = []
+        for k, vv in base + [("particles.count", [str(n)]), ("container.width", [width]), ("container.height", [height])]:
+            vary += ["--vary", f"{k}={','.join(vv)}"]
+        s = run_sweep(binary, os.path.join(runs, f"heap_similar_{n}"), vary, HEAP_SEEDS, jobs, collect)
+        done = [r["results"] for r in s["runs"] if r["status"] in FINISHED]
+        measures = {}
+        for name, key in HEAP_MEASURES.items():
+            angles = [r[key] for r in done if r.get(key) is not None]
+            m, e = pa.mean_se(angles)
+            sd = pa.sd(angles)
+            r2 = [r[key.replace("angle_deg", "r_squared")] for r in done if r.get(key.replace("angle_deg", "r_squared")) is not None]
+            measures[name] = {"mean_deg": m, "se_deg": e, "sd_deg": sd, "n": len(angles),
+                              "sd_se_deg": sd / math.sqrt(2 * (len(angles) - 1)) if len(angles) > 1 else float("nan"),
+                              "r_squared": sum(r2) / len(r2) if r2 else float("nan")}
+        sizes.append({"particles": n, "width": json.loads(width), "height": json.loads(height), "measures": measures})
+    total = {name: sum(z["measures"][name]["sd_deg"] for z in sizes) for name in HEAP_MEASURES}
+    falls = {}
+    for name in HEAP_MEASURES:
+        a, b = sizes[0]["measures"][name], sizes[-1]["measures"][name]
+        falls[name] = a["sd_deg"] - b["sd_deg"] > 2 * math.hypot(a["sd_se_deg"], b["sd_se_deg"])
+    return {"sizes": sizes, "steadier": min(total, key=total.get), "sd_sum_deg": total, "falls": falls}
+
+
 def display(v):
     return round(v, 3) if isinstance(v, float) else v
 
@@ -136,7 +179,7 @@ def group(runs, key_of):
     out, missing = {}, 0
     for r in runs:
         a = r["results"].get(ANGLE_KEY)
-        if r["status"] != "ok" or a is None:
+        if r["status"] not in FINISHED or a is None:
             missing += 1
             continue
         out.setdefault(key_of(r["values"]), []).append(a)
@@ -192,7 +235,7 @@ def check_ratios(sweep, root):
     for r in sweep["runs"]:
         folder = os.path.join(root, r["dir"])
         path = os.path.join(folder, "summary.json")
-        if r["status"] == "ok" and os.path.exists(path):
+        if r["status"] in FINISHED and os.path.exists(path):
             got = pa.summary(folder)["derived"]["stiffness_ratio"]
             want = r["values"]["contact.stiffness_ratio"]
             if abs(got - want) > 1e-9:
@@ -205,12 +248,12 @@ def builds_of(sweep, root):
     out = set()
     for r in sweep["runs"]:
         folder = os.path.join(root, r["dir"])
-        if r["status"] == "ok" and os.path.exists(os.path.join(folder, "summary.json")):
+        if r["status"] in FINISHED and os.path.exists(os.path.join(folder, "summary.json")):
             out.add(pa.summary(folder)["build"]["git_describe"])
     return sorted(out)
 
 
-def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, sens):
+def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, sens, heap=None):
     os.makedirs(out, exist_ok=True)
     lines = ["# Calibration of the paper's open choices", "",
              "Written by `tools/calibration_study.py` (the rule is in its docstring and below, fixed before the runs). "
@@ -248,6 +291,18 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, se
             c = caps[cap]
             cells = [f"{m:.1f} +- {e:.1f} ({n})" for _, m, e, n in c["points"]]
             lines.append(f"| {cap} | " + " | ".join(cells) + f" | {c['slope']:.3f} +- {c['slope_se']:.3f} |")
+    if heap:
+        lines += ["", f"**Scatter against heap size** (the winner at M_lim 2.5, geometrically similar boxes, "
+                  f"{HEAP_SEEDS} seeds each; SD +- its SE, SD / sqrt(2 (n - 1))):", "",
+                  "| particles | box (mm) | measure | mean +- SE (n) | SD | mean R^2 |", "| --- | --- | --- | --- | --- | --- |"]
+        for z in heap["sizes"]:
+            for name, m in z["measures"].items():
+                lines.append(f"| {z['particles']} | {z['width']} x {z['height']} | {name} | {m['mean_deg']:.1f} +- {m['se_deg']:.1f} "
+                             f"({m['n']}) | {m['sd_deg']:.1f} +- {m['sd_se_deg']:.1f} | {m['r_squared']:.3f} |")
+        lines += ["", f"By the rule: the steadier measure is **{heap['steadier']}** (SD summed over the sizes: "
+                  + ", ".join(f"{k} {v:.1f} deg" for k, v in heap["sd_sum_deg"].items()) + "); the scatter "
+                  + "; ".join(f"of the {k} {'falls' if v else 'does not fall measurably'} from 1200 to 4800 discs"
+                              for k, v in heap["falls"].items()) + "."]
     tmp = os.path.join(out, "calibration.md.tmp")
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -267,7 +322,7 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, se
                                                  "points": [{"friction_deg": f, "mean_deg": m, "se_deg": e, "n": n}
                                                             for f, m, e, n in c["points"]]}
                                            for cap, c in caps.items()} for combo, caps in sweeps.items()},
-            "sensitivity": sens}
+            "sensitivity": sens, "heap_size": heap}
     tmp = os.path.join(out, "calibration.json.tmp")
     with open(tmp, "w") as f:
         json.dump(data, f, indent=2)
@@ -326,7 +381,7 @@ def figure_fig5(out, sweeps):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--phase", choices=["combos", "fig5", "sensitivity"], default="combos")
+    ap.add_argument("--phase", choices=["combos", "fig5", "sensitivity", "heap"], default="combos")
     ap.add_argument("--seeds", type=int, default=12)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--runs", default=os.path.join(ROOT, "runs", "calibration"), help="sweep folders")
@@ -362,7 +417,10 @@ def main():
     sens = []
     if a.phase == "sensitivity" or os.path.isdir(os.path.join(a.runs, "sensitivity_fill")):
         sens = sensitivity(a.bin, a.runs, decision["winner"], a.jobs, collect=a.analyse_only or a.phase != "sensitivity")
-    write(a.out, stats, rows, decision, slopes, missing, a.seeds, builds_of(sweep, combos_dir), sweeps, sens)
+    heap = None
+    if a.phase == "heap" or os.path.isdir(os.path.join(a.runs, f"heap_similar_{HEAP_SIZES[0][0]}")):
+        heap = heap_sizes(a.bin, a.runs, decision["winner"], a.jobs, collect=a.analyse_only or a.phase != "heap")
+    write(a.out, stats, rows, decision, slopes, missing, a.seeds, builds_of(sweep, combos_dir), sweeps, sens, heap)
     print(open(os.path.join(a.out, "calibration.md")).read())
 
 
