@@ -56,7 +56,7 @@ sed -i 's/5.9e-323/fast/' "$work/p.csv"
   2> "$work/p.txt"; rc=$?
 [ $rc -eq 2 ] && grep -q "p.csv:2: 'fast' is not a number" "$work/p.txt" || fail "bad particles.csv: rc $rc, $(cat "$work/p.txt")"
 
-"$bin" run "$src/scenarios/paper/static_box.toml" --set particles.count=1200 --out "$work/run" --quiet &
+"$bin" run "$src/scenarios/paper/static_box.toml" --set particles.count=1200 --set "expect=[]" --out "$work/run" --quiet &
 pid=$!
 sleep 2
 kill -INT $pid
