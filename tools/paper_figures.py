@@ -159,7 +159,7 @@ def pm(d, digits=1, scale=1.0):
     return f"{fmt(d['mean'] * scale, digits)} +- {fmt(d['se'] * scale, digits)}"
 
 
-def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilts, paper, readings, default_reading, extra=()):
+def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilt_stats, paper, readings, default_reading, extra=()):
     L = []
     L.append("# orehold against Yoshikawa, Maeda & Etoh (2007)\n")
     L.append(f"Mode: **{results['mode']}**; the runs took {results['wall_seconds'] / 60:.1f} min on this machine "
@@ -193,9 +193,9 @@ def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilts
     L.append(f"| DEM / Janssen with the K and wall friction measured in the run, bottom / side | {pm(st['ratio_bottom_measured'], 2)} / "
              f"{pm(st['ratio_side_measured'], 2)} (n = {n}) | - |")
     L.append(f"| force balance (bottom normal + side shear) / weight | {pm(st['force_balance'], 5)} | - |")
-    for deg, inc in sorted(results["tilt_increment_kpa"].items(), key=lambda kv: int(kv[0])):
-        L.append(f"| tilt {deg} deg: mean increment low wall / high wall / bottom (one run) | {fmt(inc['low_wall_mean'], 2)} / "
-                 f"{fmt(inc['high_wall_mean'], 2)} / {fmt(inc['bottom_mean'], 2)} kPa | Fig. 9 (no numbers) |")
+    for deg, inc in sorted(tilt_stats["walls"].items(), key=lambda kv: int(kv[0])):
+        L.append(f"| tilt {deg} deg: mean increment low wall / high wall / bottom (n = {inc['bottom_mean']['n']}) | "
+                 f"{pm(inc['low_wall_mean'], 2)} / {pm(inc['high_wall_mean'], 2)} / {pm(inc['bottom_mean'], 2)} kPa | Fig. 9 (no numbers) |")
     L.append("")
 
     L.append("## 1. Repose angle by discharge (Figs. 3-5)\n")
@@ -264,24 +264,24 @@ def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilts
     ts = results["tilt_setup"]
     L.append(f"From the settled box ({ts['particles']} discs poured in layers), the walls rotate counter-clockwise about the bottom centre "
              f"over {ts['duration_s']:g} s, then hold {ts['run_after_s']:g} s; pressures are averaged over the last {ts['window_s']:g} s. "
-             "One run per angle. The increment is tilted minus a "
-             "run of the same procedure with a 0-deg tilt, so both are measured at the same time after settling. "
-             "The left wall is the low wall.")
-    if "gravity" in tilts:
-        for deg, g in sorted(tilts["gravity"].items()):
-            w = tilts["walls"].get(deg)
+             f"{ts['seeds']} seed(s) per angle. The increment is tilted minus a run of the same procedure and seed with a 0-deg "
+             "tilt, so both are measured at the same time after settling; mean +- SE over the seeds. The left wall is the low wall.")
+    if "gravity" in tilt_stats:
+        for deg, g in sorted(tilt_stats["gravity"].items()):
+            w = tilt_stats["walls"].get(deg)
             if w:
                 L.append(f" Tilted {deg} deg by rotating gravity instead (walls fixed), the mean increments are "
-                         f"{g['low_wall_mean']:.2f} / {g['high_wall_mean']:.2f} / {g['bottom_mean']:.2f} kPa (low wall / "
-                         f"high wall / bottom) against {w['low_wall_mean']:.2f} / {w['high_wall_mean']:.2f} / "
-                         f"{w['bottom_mean']:.2f} kPa with the walls rotating.")
+                         f"{pm(g['low_wall_mean'], 2)} / {pm(g['high_wall_mean'], 2)} / {pm(g['bottom_mean'], 2)} kPa (low wall / "
+                         f"high wall / bottom) against {pm(w['low_wall_mean'], 2)} / {pm(w['high_wall_mean'], 2)} / "
+                         f"{pm(w['bottom_mean'], 2)} kPa with the walls rotating.")
     L.append("\n")
-    L.append("| tilt | method | low wall mean (kPa) | high wall mean | bottom mean |")
-    L.append("| --- | --- | --- | --- | --- |")
-    for method, by in tilts.items():
+    L.append("| tilt | method | n | low wall mean (kPa) | high wall mean | bottom mean |")
+    L.append("| --- | --- | --- | --- | --- | --- |")
+    for method, by in tilt_stats.items():
         for deg, inc in sorted(by.items(), key=lambda kv: int(kv[0])):
-            L.append(f"| {deg} deg | {method} | {inc['low_wall_mean']:.2f} | {inc['high_wall_mean']:.2f} | {inc['bottom_mean']:.2f} |")
-    for method in tilts:
+            L.append(f"| {deg} deg | {method} | {inc['bottom_mean']['n']} | {pm(inc['low_wall_mean'], 2)} | "
+                     f"{pm(inc['high_wall_mean'], 2)} | {pm(inc['bottom_mean'], 2)} |")
+    for method in tilt_stats:
         L.append(f"\n![fig9 {method}](fig9_tilt_increments_{method}.png)")
     L.append("")
     L.extend(extra)
