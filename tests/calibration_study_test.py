@@ -41,6 +41,17 @@ if d["winner"] != B or d["how"] != "smallest distance, no tie":
     fails.append(f"no tie: {d}")
 near("paper slope", cs.PAPER_SLOPE, 10.0 / 35.0, 1e-12)
 
+# The heap phase's rule: the smaller SD summed over the sizes is steadier; a fall counts only
+# beyond 2 SE of the difference of the smallest and largest heap's SDs.
+m = lambda sd, se: {"sd_deg": sd, "sd_se_deg": se}
+sizes = [{"measures": {"a": m(3.0, 0.3), "b": m(3.4, 0.3)}}, {"measures": {"a": m(2.5, 0.3), "b": m(2.0, 0.3)}},
+         {"measures": {"a": m(2.0, 0.3), "b": m(2.9, 0.3)}}]
+h = cs.heap_rule(sizes)
+if h["steadier"] != "a" or abs(h["sd_sum_deg"]["b"] - 8.3) > 1e-12:
+    fails.append(f"heap: steadier {h}")
+if h["falls"] != {"a": True, "b": False}:  # a: 1.0 > 2 x 0.42; b: 0.5 < 0.85
+    fails.append(f"heap: falls {h['falls']}")
+
 if fails:
     print("\n".join("FAIL: " + f for f in fails))
     sys.exit(1)

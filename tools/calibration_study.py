@@ -141,12 +141,14 @@ def heap_sizes(binary, runs, winner, jobs, collect):
     """Phase heap: {"sizes": [{particles, width, height, measures: {name: {mean, se, sd, sd_se, n,
     r_squared}}}], "steadier": name, "falls": {name: bool}} (the rule in the docstring)."""
     base = [(k, [v]) for (k, _), v in zip(CHOICES, _combo_values(winner))] + [("contact.rolling_limit", ["2.5"])]
-    sizes = []
+    sizes, builds = [], set()
     for n, width, height in HEAP_SIZES:
         vary = []
         for k, vv in base + [("particles.count", [str(n)]), ("container.width", [width]), ("container.height", [height])]:
             vary += ["--vary", f"{k}={','.join(vv)}"]
-        s = run_sweep(binary, os.path.join(runs, f"heap_similar_{n}"), vary, HEAP_SEEDS, jobs, collect)
+        folder = os.path.join(runs, f"heap_similar_{n}")
+        s = run_sweep(binary, folder, vary, HEAP_SEEDS, jobs, collect)
+        builds.update(builds_of(s, folder))
         done = [r["results"] for r in s["runs"] if r["status"] in FINISHED]
         measures = {}
         for name, key in HEAP_MEASURES.items():
@@ -158,12 +160,18 @@ def heap_sizes(binary, runs, winner, jobs, collect):
                               "sd_se_deg": sd / math.sqrt(2 * (len(angles) - 1)) if len(angles) > 1 else float("nan"),
                               "r_squared": sum(r2) / len(r2) if r2 else float("nan")}
         sizes.append({"particles": n, "width": json.loads(width), "height": json.loads(height), "measures": measures})
-    total = {name: sum(z["measures"][name]["sd_deg"] for z in sizes) for name in HEAP_MEASURES}
+    return {"sizes": sizes, **heap_rule(sizes), "builds": sorted(builds)}
+
+
+def heap_rule(sizes):
+    """The phase's rule (docstring) on [{measures: {name: {sd_deg, sd_se_deg}}}], smallest heap first."""
+    names = list(sizes[0]["measures"])
+    total = {name: sum(z["measures"][name]["sd_deg"] for z in sizes) for name in names}
     falls = {}
-    for name in HEAP_MEASURES:
+    for name in names:
         a, b = sizes[0]["measures"][name], sizes[-1]["measures"][name]
         falls[name] = a["sd_deg"] - b["sd_deg"] > 2 * math.hypot(a["sd_se_deg"], b["sd_se_deg"])
-    return {"sizes": sizes, "steadier": min(total, key=total.get), "sd_sum_deg": total, "falls": falls}
+    return {"steadier": min(total, key=total.get), "sd_sum_deg": total, "falls": falls}
 
 
 def display(v):
@@ -293,8 +301,8 @@ def write(out, stats, rows, decision, slopes, missing, seeds, builds, sweeps, se
             lines.append(f"| {cap} | " + " | ".join(cells) + f" | {c['slope']:.3f} +- {c['slope_se']:.3f} |")
     if heap:
         lines += ["", f"**Scatter against heap size** (the winner at M_lim 2.5, geometrically similar boxes, "
-                  f"{HEAP_SEEDS} seeds each; SD +- its SE, SD / sqrt(2 (n - 1))):", "",
-                  "| particles | box (mm) | measure | mean +- SE (n) | SD | mean R^2 |", "| --- | --- | --- | --- | --- | --- |"]
+                  f"{HEAP_SEEDS} seeds each; SD +- its SE, SD / sqrt(2 (n - 1)); build of these runs: {', '.join(heap['builds'])}):", "",
+                  "| particles | box (width x height) | measure | mean +- SE (n) | SD | mean R^2 |", "| --- | --- | --- | --- | --- | --- |"]
         for z in heap["sizes"]:
             for name, m in z["measures"].items():
                 lines.append(f"| {z['particles']} | {z['width']} x {z['height']} | {name} | {m['mean_deg']:.1f} +- {m['se_deg']:.1f} "
