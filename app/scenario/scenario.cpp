@@ -437,13 +437,14 @@ void absoluteMotionFile(toml::table& root, const Origins& origins)
     if (std::filesystem::path(file).is_absolute()) return;
     const auto it = origins.where.find("motion.file");  // "path:line" or "path (--set)"
     std::filesystem::path dir;
-    if (it != origins.where.end() && it->second.find(" (--set)") == std::string::npos)
+    if (it != origins.where.end() && !Origins::isSetPlace(it->second))
         dir = std::filesystem::path(it->second.substr(0, it->second.rfind(':'))).parent_path();
     file = std::filesystem::absolute(dir / file).lexically_normal().string();
 }
 
-/// The merged table as TOML, less the inherited keys the reader passed over: read back on its
-/// own (the run folder's copy, `resume`), it has no base to inherit them from.
+/// The merged table as TOML, less the keys the reader passed over (a base's, or the file's own
+/// made moot by a --set choice): read back on its own (the run folder's copy, `resume`), it has
+/// no base and no --set to excuse them.
 std::string resolvedToml(toml::table root, const Origins& origins)
 {
     for (const std::string& key : origins.ignored) {

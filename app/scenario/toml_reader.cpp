@@ -56,13 +56,19 @@ void Origins::recordOverride(const std::string& key, const toml::node& value)
     // Drop what the files said under this key, then mark it and its children as --set.
     for (auto it = where.lower_bound(key); it != where.end() && it->first.compare(0, key.size(), key) == 0;)
         it = where.erase(it);
-    where[key] = file + " (--set)";
+    where[key] = file + kSetSuffix;
     toml::table wrapper;
     wrapper.insert("v", value);
     Origins sub;
     sub.record(wrapper, "", "");
     for (const auto& [k, v] : sub.where)
-        if (k.size() > 1) where[key + k.substr(1)] = file + " (--set)";
+        if (k.size() > 1) where[key + k.substr(1)] = file + kSetSuffix;
+}
+
+bool Origins::isSetPlace(const std::string& place)
+{
+    const std::string suffix = kSetSuffix;
+    return place.size() >= suffix.size() && place.compare(place.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 Section::Section(const toml::table* table, std::string path, std::shared_ptr<const Origins> origins)
@@ -295,11 +301,7 @@ void Section::onlyWhen(const char* key, const std::string& when, const char* cho
     only_when_[key] = OnlyWhen{when, choice ? choice : ""};
 }
 
-bool Section::overridden(const std::string& name) const
-{
-    const std::string w = where(fullKey(name.c_str()));
-    return w.size() >= 8 && w.compare(w.size() - 8, 8, " (--set)") == 0;
-}
+bool Section::overridden(const std::string& name) const { return Origins::isSetPlace(where(fullKey(name.c_str()))); }
 
 bool Section::inherited(const std::string& name) const
 {
@@ -314,7 +316,8 @@ std::pair<std::string, std::string> Section::firstUnknown(bool near_absent_only)
     for (const auto& [k, v] : *table_) {
         const std::string name(k.str());
         if (asked_.count(name)) continue;
-        // A key a base file gave that does not apply with this file's choices is the base's business.
+        // A key a base file gave that does not apply with this file's choices is the base's
+        // business; so is the file's own key that a --set of its choice made moot.
         const auto when = only_when_.find(name);
         const bool passed_over = when != only_when_.end() &&
                                  (inherited(name) || (!when->second.choice.empty() && overridden(when->second.choice) && !overridden(name)));

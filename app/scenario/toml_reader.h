@@ -29,6 +29,10 @@ struct Origins {
     void record(const toml::table& t, const std::string& prefix, const std::string& from);
     /// Records `key` and everything under it as coming from --set.
     void recordOverride(const std::string& key, const toml::node& value);
+    /// Whether a recorded place ("FILE:LINE" or "FILE (--set)") is a --set.
+    static bool isSetPlace(const std::string& place);
+
+    static constexpr const char* kSetSuffix = " (--set)";
 };
 
 class Section {
