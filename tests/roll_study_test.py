@@ -2,7 +2,8 @@
 a square section, and a fake run whose plate force is 100 N/m at rest and, during the roll,
 100 + 4 (t - t0) + 20 sin(w (t - t0) - 30 deg) + 5 sin(2 w (t - t0)): creep, a first harmonic
 lagging the roll by 30 deg and a second one, which the fit must take apart; the cargo's centre of
-mass moved 2 mm to port."""
+mass moved 2 mm to port; its shift detector found an onset 0.75 roll periods after t0. Then the
+shift-onset amplitude's rule on made-up onsets."""
 import csv
 import json
 import math
@@ -45,6 +46,7 @@ with open(os.path.join(work, "series.csv"), "w", newline="") as fh:
 summary = {"timings": {"events_start_s": t0, "wall_seconds": 12.5},
            "scenario": {"motion": {"ramp_s": ramp, "duration_s": duration}},
            "results": {"particles": 40, "walls": [{"name": "bottom", "normal_force_n_m": 103.0}],
+                       "shift_onset_deg": -12.0, "shift_onset_s": t0 + 0.75 * period, "shift_moved_fraction": 0.3,
                        "cargo": {"after_fill": {"centre_of_mass_m": [0.010, 0.05]},
                                  "final": {"centre_of_mass_m": [0.008, 0.05]}}}}
 with open(os.path.join(work, "summary.json"), "w") as fh:
@@ -62,6 +64,22 @@ peak = max(100.0 + 4.0 * (k * 1e-3 - t0) + 20.0 * math.sin(2 * math.pi * (k * 1e
 near("peak", p["peak_n_m"], peak, 1e-9)
 near("after", p["after_n_m"], 3.0, 1e-9)
 near("centre of mass shift", m["com_shift_mm"][0], -2.0, 1e-9)
+near("shift onset in roll periods", m["shift"]["onset_periods"], 0.75, 1e-12)
+near("shift onset angle", m["shift"]["onset_deg"], -12.0, 0)
+
+
+def seeds(*onsets):
+    return [{"shift": {"onset_deg": o}} for o in onsets]
+
+
+T = roll_study.DESIGN_PERIOD_S
+# 15 deg has its onsets in 2 of 3 seeds, but 20 deg only in 1: the onset is 25, from where on they stay.
+rows = [(10, T, None, seeds(None, None, None)), (15, T, None, seeds(5.0, None, 7.0)), (20, T, None, seeds(None, 9.0, None)),
+        (25, T, None, seeds(11.0, None, 12.0)), (30, T, None, seeds(10.0, 12.0, 13.0)), (15, 8.0, None, seeds(None, None, None))]
+if roll_study.shift_onset_amplitude(rows) != 25:
+    fails.append(f"shift onset amplitude: {roll_study.shift_onset_amplitude(rows)} (want 25)")
+if roll_study.shift_onset_amplitude(rows[:3]) is not None:  # 25 and 30 left out: 20 deg ends the plan without onsets
+    fails.append("shift onset amplitude of a plan that ends without a shift: not None")
 a = roll_study.aggregate([m, m])
 near("aggregate mean", a["plates"]["bottom"]["amplitude_1_n_m"][0], p["amplitude_1_n_m"], 1e-12)
 near("aggregate SE of equal runs", a["plates"]["bottom"]["amplitude_1_n_m"][1], 0.0, 1e-12)

@@ -171,7 +171,8 @@ const BadCase kBad[] = {
      "angle = \"5 deg\"\n", "motion.frame: a [motion] cannot be combined with tilt events"},
     // [shift]: the detector's keys.
     {"[shift]\nsustain = \"1 s\"\n", ":2: shift.sustain: valid only with detect = true"},
-    {"[shift]\ndetect = true\n", ":2: shift.detect: needs a tilt: add a [[procedure.events]] with type = \"tilt\""},
+    {"[shift]\ndetect = true\n", ":2: shift.detect: needs a tilt or a ship motion: add a [[procedure.events]] with type = "
+                                 "\"tilt\", or a [motion]"},
     {"[[procedure.events]]\ntype = \"tilt\"\n[shift]\ndetect = true\nmass_fraction = 0\n",
      ":5: shift.mass_fraction: 0 is out of range (allowed: [1e-6, 1])"},
     {"[[procedure.events]]\ntype = \"tilt\"\n[shift]\ndetect = true\nsustain = \"-1 s\"\n",
@@ -180,9 +181,10 @@ const BadCase kBad[] = {
      "shift.displacement: 200 is out of range (allowed: [0.001, 100] median diameters)"},
     {"[[procedure.events]]\ntype = \"tilt\"\n[shift]\ndetect = true\nsample_every = \"0 s\"\n",
      "shift.sample_every: \"0 s\" is out of range (allowed: 1 us to 10 s)"},
-    // [shift] beside the other features: not with a motion, no trim after the tilt has started.
-    {"[motion]\n[[motion.heave]]\namplitude = \"1 m\"\nperiod = \"10 s\"\n[shift]\ndetect = true\n",
-     "shift.detect: not with a [motion]"},
+    // [shift] beside the other features: no trim after the tilt or the motion has started.
+    {"[motion]\n[[motion.heave]]\namplitude = \"1 m\"\nperiod = \"10 s\"\n[[procedure.events]]\ntype = \"trim\"\n"
+     "level = \"100 mm\"\nat = \"2 s\"\n[shift]\ndetect = true\n",
+     "shift.detect: a trim event at 2 s comes after the motion starts at 0 s"},
     {"[[procedure.events]]\ntype = \"tilt\"\nat = \"1 s\"\n[[procedure.events]]\ntype = \"trim\"\nlevel = \"100 mm\"\nat = \"2 s\"\n"
      "[shift]\ndetect = true\n", "shift.detect: a trim event at 2 s comes after the tilt starts at 1 s"},
     // Spheres and the Hertz / Mindlin laws: each law with its body and partners.

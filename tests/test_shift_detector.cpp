@@ -1,12 +1,14 @@
 // The shift detector: on synthetic signals (no onset, an onset at a known time, a spike shorter
 // than the sustain time), on synthetic particles in a turning container, and in a run where a
-// square on a tilting floor starts to slide at atan(mu), resumed from a checkpoint alike.
+// square on a tilting floor starts to slide at atan(mu), resumed from a checkpoint alike, and the
+// same square in a rolling hold, solved in either frame.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -132,9 +134,10 @@ TEST_CASE("the detector on a turning container: a layer that starts to slide at 
 
 namespace {
 
-// One square (equivalent radius 5 mm: side 8.86 mm, bounding radius 6.27 mm) on the floor of a box
-// tilted by walls at 2 deg/s about the bottom centre, 190 mm away; wall friction 20 deg.
-const char* kSquareOnTiltingFloor = R"(title = "square on a tilting floor"
+// One square (equivalent radius 5 mm: side 8.86 mm, bounding radius 6.27 mm) on the floor of a box,
+// 190 mm from the bottom centre; wall friction 20 deg. kTiltByWalls tilts the box about the bottom
+// centre at 2 deg/s.
+const char* kSquareOnFloor = R"(title = "square on a floor"
 seed = 2
 [particles]
 shape = "polygon"
@@ -151,10 +154,6 @@ height = "50 mm"
 [procedure]
 settle_max = "0.5 s"
 run_after = "0 s"
-[[procedure.events]]
-type = "tilt"
-angle = "-30 deg"
-duration = "15 s"
 [shift]
 detect = true
 end_run = true
@@ -164,21 +163,26 @@ window = "0 s"
 vtk = false
 pictures = false
 )";
+const char* kTiltByWalls = R"([[procedure.events]]
+type = "tilt"
+angle = "-30 deg"
+duration = "15 s"
+)";
 
-fs::path squareScenario()
+fs::path squareScenario(const std::string& motion = kTiltByWalls)
 {
     const fs::path p = fs::temp_directory_path() / ("orehold_square_" + std::to_string(getpid()) + ".toml");
-    std::ofstream(p) << kSquareOnTiltingFloor;
+    std::ofstream(p) << kSquareOnFloor << motion;
     return p;
 }
 
-nlohmann::json runSquare(const fs::path& dir, double stop_at, bool resume = false)
+nlohmann::json runSquare(const fs::path& dir, double stop_at, bool resume = false, const std::string& motion = kTiltByWalls)
 {
     RunOptions opt;
     opt.out_dir = dir.string();
     opt.quiet = true;
     opt.stop_at_s = stop_at;
-    const ScenarioDef sc = loadScenario(squareScenario().string(), {});
+    const ScenarioDef sc = loadScenario(squareScenario(motion).string(), {});
     const int rc = resume ? Runner::resume(sc, opt).run() : Runner(sc, opt).run();
     if (rc != 0) return nullptr;
     return nlohmann::json::parse(slurp(dir / "summary.json"))["results"];
@@ -217,4 +221,34 @@ TEST_CASE("a square on a floor tilting by walls starts to slide at atan(mu), as 
     CHECK(resumed["shift_onset_deg"] == r["shift_onset_deg"]);
     CHECK(resumed["shift_onset_s"] == r["shift_onset_s"]);
     CHECK(slurp(dir / "series.csv") == slurp(parts / "series.csv"));
+}
+
+TEST_CASE("the square on the floor of a rolling hold starts to slide near atan(mu), in both frames alike")
+{
+    // A slow clockwise roll about the bottom centre, -30 sin(2 pi t / 68 s) deg, passes 21 deg at
+    // w = 1.99 deg/s: the square slides from atan(mu) as on the tilting floor above and has moved the
+    // limit at theta_c + w tau (20.94 deg; measured 20.947 in both frames, the same sample). In the
+    // inertial frame the floor carries the square 190 mm x 1 deg = 3.3 mm per degree (the limit is
+    // 3.1 mm): the detector must take the hold's rotation out, as it does for a tilt by walls.
+    const double theta_c = 20.0 * M_PI / 180, amplitude = 30.0 * M_PI / 180, omega = 2 * M_PI / 68.0;
+    const double w = amplitude * omega * std::cos(std::asin(21.0 / 30.0));
+    double onset_deg[2] = {0, 0};
+    const char* frames[2] = {"hold", "inertial"};
+    for (int k = 0; k < 2; ++k) {
+        CAPTURE(frames[k]);
+        const fs::path dir = fs::temp_directory_path() / ("orehold_square_roll_" + std::to_string(getpid()) + frames[k]);
+        fs::remove_all(dir);
+        const std::string motion = fmt::format("[motion]\nframe = \"{}\"\nramp = \"0 s\"\nduration = \"20 s\"\n"
+                                               "[[motion.roll]]\namplitude = \"-30 deg\"\nperiod = \"68 s\"\n", frames[k]);
+        const nlohmann::json r = runSquare(dir, INFINITY, false, motion);
+        REQUIRE(r.is_object());
+        REQUIRE(r["shift_onset_deg"].is_number());
+        onset_deg[k] = -r["shift_onset_deg"].get<double>();
+        const double tau = std::cbrt(6 * r["shift_displacement_limit_m"].get<double>() * std::cos(theta_c) / (9.81 * w));
+        CHECK(onset_deg[k] == doctest::Approx((theta_c + w * tau) * 180 / M_PI).epsilon(0.05 / 21).scale(0));
+        CHECK(r["shift_moved_fraction"].get<double>() == 1.0);
+        fs::remove_all(dir);
+    }
+    // The frames solve the same motion: the onsets within a sample (0.01 deg) or two.
+    CHECK(std::abs(onset_deg[0] - onset_deg[1]) < 0.03);
 }

@@ -7,9 +7,16 @@ hold at 1:100) as its base and adds a harmonic roll in the hold frame about the 
 skips finished runs, so an interrupted study continues), and reads each run's series.csv: per
 plate, the normal force before the roll (static), and over the periods at full amplitude (after
 the fade-in, before the fade-out) a fit of its mean, creep and the roll's first two harmonics
-(amplitudes, the first's lag behind the roll) and its peak; after the roll, the change left in the plate's force and in the cargo's centre of mass (a shift). Means
-carry their standard error over the seeds. Writes DIR/roll_study.md, DIR/roll_study.json and,
-where matplotlib is installed, DIR/fig_roll_study.png.
+(amplitudes, the first's lag behind the roll) and its peak; after the roll, the change left in the
+plate's force and in the cargo's centre of mass; and the shift detector's onset of bulk sliding
+(scenarios/README.md, "Cargo shift": 10 % of the mass displaced half a median diameter relative
+to the hold, for 0.2 s). Means carry their standard error over the seeds. Writes
+DIR/roll_study.md, DIR/roll_study.json and, where matplotlib is installed, DIR/fig_roll_study.png.
+
+The shift-onset amplitude (the rule, fixed on 2026-12-15 before the 25 and 30 deg points first
+ran): the smallest amplitude at the design period at which the detector finds an onset in at
+least half of the seeds, as it does at every larger amplitude of the plan; none when no amplitude
+qualifies (the onset lies above the plan).
 
   tools/roll_study.py [--out DIR] [--seeds N] [--jobs N] [--scenario FILE] [--quick] [--analyse-only]
 """
@@ -27,7 +34,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODEL_SCALE = 0.01       # the model hold is 1:100 (--scale 1 for the full-scale section)
 ROLL_AXIS_M = 12.35      # full scale: R = min(D/4 + T_LC/2, D/2) above the base line (D 24.7 m, T_LC 18.1 m)
 DESIGN_PERIOD_S = 15.64  # the CSR design roll period of this Capesize (scenarios/motion/design_roll.toml)
-FULL = {"amplitudes_deg": [5, 10, 15, 20], "periods_s": [10.0, 20.0], "at_deg": 15}
+FULL = {"amplitudes_deg": [5, 10, 15, 20, 25, 30], "periods_s": [8.0, 10.0, 20.0], "at_deg": 15}
 QUICK = {"amplitudes_deg": [10, 20], "periods_s": [], "at_deg": 20}
 
 
@@ -47,6 +54,7 @@ def point_toml(base, amplitude_deg, period_s, scale, rule_only=False):
     """rule_only: the roll cut to 1 ms (a fade in and out of 0.5 ms), so that the run ends on the
     settled packing and its summary carries the class rule's inertial pressure for this roll."""
     cut = 'ramp = "0.5 ms"\nduration = "1 ms"\n' if rule_only else ""
+    shift = "" if rule_only else "\n[shift]\ndetect = true\n"
     return f"""# Written by tools/roll_study.py: {base} rolling {amplitude_deg:g} deg at {period_s:g} s (full scale).
 base = "{base}"
 title = "Hold at scale {scale:g} rolling {amplitude_deg:g} deg at {period_s:g} s (full scale)"
@@ -59,6 +67,7 @@ centre = ["0 m", "{ROLL_AXIS_M * scale:g} m"]
 amplitude = "{amplitude_deg:g} deg"
 period = "{period_s:g} s"
 
+{shift}
 [output]
 series_every = "0.005 s"
 vtk = false
@@ -149,6 +158,10 @@ def run_measures(run_dir, normals, period_model_s):
     cargo = summary["results"]["cargo"]
     (x0, y0), (x1, y1) = cargo["after_fill"]["centre_of_mass_m"], cargo["final"]["centre_of_mass_m"]
     out["com_shift_mm"] = [1e3 * (x1 - x0), 1e3 * (y1 - y0)]
+    onset_s = summary["results"].get("shift_onset_s")
+    out["shift"] = {"onset_deg": summary["results"].get("shift_onset_deg"),
+                    "onset_periods": None if onset_s is None else (onset_s - t0) / period_model_s,
+                    "moved_fraction": summary["results"].get("shift_moved_fraction")}
     out["period_model_s"] = period_model_s
     out["particles"] = summary["results"]["particles"]
     out["wall_s"] = summary["timings"]["wall_seconds"]
@@ -207,6 +220,19 @@ def aggregate(per_run):
         out["plates"][name] = {k: mean_se([r["plates"][name][k] for r in per_run]) for k in per_run[0]["plates"][name]}
     out["com_shift_x_mm"] = mean_se([r["com_shift_mm"][0] for r in per_run])
     return out
+
+
+def shift_onset_amplitude(rows):
+    """The rule of the module's docstring: rows are (amplitude deg, period s, aggregate, per_run);
+    returns the onset amplitude at the design period, or None."""
+    found = sorted((a, 2 * sum(r["shift"]["onset_deg"] is not None for r in per_run) >= len(per_run))
+                   for a, t, _, per_run in rows if t == DESIGN_PERIOD_S)
+    onset = None
+    for a, shifted in reversed(found):
+        if not shifted:
+            break
+        onset = a
+    return onset
 
 
 PLATES = ["inner_bottom", "hopper_port", "hopper_stbd", "side_port", "side_stbd", "topside_port", "topside_stbd"]
@@ -292,9 +318,23 @@ def write_report(out_dir, rows, seeds, base, scale):
                              f"{fmt_mse([y['rule_static_n_m'] for y in q])} | {fmt_mse(dem, 1)} | "
                              f"{fmt_mse([y['rule_roll_n_m'] for y in q], 1)} | {fmt_mse(ratio, 2)} |")
         lines.append("")
-    lines += ["## Cargo shift", "", "| roll (deg) | period (s) | COM shift across (mm) | seeds |", "| --- | --- | --- | --- |"]
+    onset = shift_onset_amplitude(rows)
+    lines += ["## Cargo shift", "",
+              "The shift detector (scenarios/README.md, \"Cargo shift\") per run: onset, the roll angle at the first sample "
+              "from which 10 % of the cargo's mass stays displaced more than half a median diameter relative to the hold for "
+              "0.2 s, and its time in roll periods from the start of the fade-in (none: no onset); moved: that mass fraction "
+              "at the end. Shift-onset amplitude (the smallest amplitude at the design period with an onset in at least half "
+              "of the seeds, as at every larger one; rule fixed before the 25 and 30 deg points ran): "
+              + (f"**{onset:g} deg**." if onset is not None else "none within the plan."), "",
+              "| roll (deg) | period (s) | seeds with an onset | onset (deg), per seed | onset (periods) | moved at the end | COM shift across (mm) |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
     for a, t, agg, per_run in rows:
-        lines.append(f"| {a:g} | {t:g} | {fmt_mse([r['com_shift_mm'][0] for r in per_run], 2)} | {len(per_run)} |")
+        sh = [r["shift"] for r in per_run]
+        angles = ", ".join("none" if x["onset_deg"] is None else f"{x['onset_deg']:.1f}" for x in sh)
+        periods = ", ".join("-" if x["onset_periods"] is None else f"{x['onset_periods']:.2f}" for x in sh)
+        hits = sum(x["onset_deg"] is not None for x in sh)
+        lines.append(f"| {a:g} | {t:g} | {hits} of {len(sh)} | {angles} | {periods} | "
+                     f"{fmt_mse([x['moved_fraction'] for x in sh], 3)} | {fmt_mse([r['com_shift_mm'][0] for r in per_run], 2)} |")
     lines.append("")
     if os.path.exists(os.path.join(out_dir, "fig_roll_study.png")):
         lines += ["![plate load amplitude](fig_roll_study.png)", ""]

@@ -1,5 +1,5 @@
 #pragma once
-// The onset of bulk sliding (cargo shift) in a run whose container tilts slowly. Every
+// The onset of bulk sliding (cargo shift) in a run whose container tilts or rolls slowly. Every
 // `sample_every` the detector takes each particle's displacement relative to the container since
 // the tilt began (the container's rigid motion removed) and the mass fraction of the particles
 // that have moved more than `displacement` median diameters. The onset is the first sample from

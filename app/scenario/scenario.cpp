@@ -383,17 +383,18 @@ void readShift(Section s, ScenarioDef& sc)
     }
     const bool tilted = std::any_of(sc.procedure.events.begin(), sc.procedure.events.end(),
                                     [](const EventDef& e) { return e.tilt() != nullptr; });
-    if (sc.motion.active) s.fail("detect", "not with a [motion] (the detector follows the container through tilt events)");
-    if (!tilted) s.fail("detect", "needs a tilt: add a [[procedure.events]] with type = \"tilt\"");
-    // The detector follows every particle from the tilt's start: a trim after it would take
-    // particles out from under it (the run would stop on the detector's particle count).
-    double tilt_start = INFINITY;
+    if (!tilted && !sc.motion.active)
+        s.fail("detect", "needs a tilt or a ship motion: add a [[procedure.events]] with type = \"tilt\", or a [motion]");
+    // The detector follows every particle from the tilt's start (a motion's: the events' time 0):
+    // a trim after it would take particles out from under it (the run would stop on the
+    // detector's particle count).
+    double tilt_start = sc.motion.active ? 0.0 : INFINITY;
     for (const EventDef& e : sc.procedure.events)
         if (e.tilt()) tilt_start = std::min(tilt_start, e.at_s);
     for (const EventDef& e : sc.procedure.events)
         if (e.trim() && e.at_s > tilt_start)
-            s.fail("detect", fmt::format("a trim event at {:g} s comes after the tilt starts at {:g} s (allowed: trims "
-                                         "up to the tilt's start)", e.at_s, tilt_start));
+            s.fail("detect", fmt::format("a trim event at {:g} s comes after the {} starts at {:g} s (allowed: "
+                                         "trims up to its start)", e.at_s, sc.motion.active ? "motion" : "tilt", tilt_start));
     ShiftCriterion& c = d.criterion;
     c.displacement_d = s.number("displacement", c.displacement_d, 1e-3, 100, "[0.001, 100] median diameters");
     c.mass_fraction = s.number("mass_fraction", c.mass_fraction, 1e-6, 1, "[1e-6, 1]");
@@ -503,7 +504,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
         for (const EventDef& e : sc.procedure.events) tilts |= e.tilt() != nullptr;
         sc.motion = readMotion(motion, containerBottomCentre(sc), tilts);
     }
-    readShift(shift, sc);  // after the motion: the detector follows tilt events, which a motion cannot have
+    readShift(shift, sc);  // after the motion: the detector follows a tilt or the motion
     std::vector<std::string> wall_names;
     for (const WallDef& w : containerWalls(sc)) wall_names.push_back(w.name);
     sc.expect = readExpectations(std::move(expect), wall_names);
