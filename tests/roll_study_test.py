@@ -47,7 +47,7 @@ summary = {"timings": {"events_start_s": t0, "wall_seconds": 12.5},
            "scenario": {"motion": {"ramp_s": ramp, "duration_s": duration}},
            "results": {"particles": 40, "walls": [{"name": "bottom", "normal_force_n_m": 103.0}],
                        "shift_onset_deg": -12.0, "shift_onset_s": t0 + 0.75 * period, "shift_moved_fraction": 0.3,
-                       "cargo": {"after_fill": {"centre_of_mass_m": [0.010, 0.05]},
+                       "cargo": {"after_fill": {"centre_of_mass_m": [0.010, 0.05], "angle_left_deg": 21.0, "angle_right_deg": 24.5},
                                  "final": {"centre_of_mass_m": [0.008, 0.05]}}}}
 with open(os.path.join(work, "summary.json"), "w") as fh:
     json.dump(summary, fh)
@@ -66,6 +66,7 @@ near("after", p["after_n_m"], 3.0, 1e-9)
 near("centre of mass shift", m["com_shift_mm"][0], -2.0, 1e-9)
 near("shift onset in roll periods", m["shift"]["onset_periods"], 0.75, 1e-12)
 near("shift onset angle", m["shift"]["onset_deg"], -12.0, 0)
+near("steeper side of the surface", m["steepest_surface_deg"], 24.5, 0)
 
 
 def seeds(*onsets):

@@ -158,6 +158,9 @@ def run_measures(run_dir, normals, period_model_s):
     cargo = summary["results"]["cargo"]
     (x0, y0), (x1, y1) = cargo["after_fill"]["centre_of_mass_m"], cargo["final"]["centre_of_mass_m"]
     out["com_shift_mm"] = [1e3 * (x1 - x0), 1e3 * (y1 - y0)]
+    # The steeper side of the surface the fill left: with the roll, what the repose angle is up against.
+    sides = [cargo["after_fill"].get(k) for k in ("angle_left_deg", "angle_right_deg")]
+    out["steepest_surface_deg"] = max(sides) if None not in sides else float("nan")
     onset_s = summary["results"].get("shift_onset_s")
     out["shift"] = {"onset_deg": summary["results"].get("shift_onset_deg"),
                     "onset_periods": None if onset_s is None else (onset_s - t0) / period_model_s,
@@ -323,18 +326,21 @@ def write_report(out_dir, rows, seeds, base, scale):
               "The shift detector (scenarios/README.md, \"Cargo shift\") per run: onset, the roll angle at the first sample "
               "from which 10 % of the cargo's mass stays displaced more than half a median diameter relative to the hold for "
               "0.2 s, and its time in roll periods from the start of the fade-in (none: no onset); moved: that mass fraction "
-              "at the end. Shift-onset amplitude (the smallest amplitude at the design period with an onset in at least half "
+              "at the end; steeper side: the larger of the two side angles of the cargo's surface after filling "
+              "(summary.json's cargo.after_fill). Shift-onset amplitude (the smallest amplitude at the design period with an onset in at least half "
               "of the seeds, as at every larger one; rule fixed before the 25 and 30 deg points ran): "
               + (f"**{onset:g} deg**." if onset is not None else "none within the plan."), "",
-              "| roll (deg) | period (s) | seeds with an onset | onset (deg), per seed | onset (periods) | moved at the end | COM shift across (mm) |",
-              "| --- | --- | --- | --- | --- | --- | --- |"]
+              "| roll (deg) | period (s) | seeds with an onset | onset (deg), per seed | onset (periods) | moved at the end | "
+              "COM shift across (mm) | steeper side of the surface after filling (deg) |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for a, t, agg, per_run in rows:
         sh = [r["shift"] for r in per_run]
         angles = ", ".join("none" if x["onset_deg"] is None else f"{x['onset_deg']:.1f}" for x in sh)
         periods = ", ".join("-" if x["onset_periods"] is None else f"{x['onset_periods']:.2f}" for x in sh)
         hits = sum(x["onset_deg"] is not None for x in sh)
         lines.append(f"| {a:g} | {t:g} | {hits} of {len(sh)} | {angles} | {periods} | "
-                     f"{fmt_mse([x['moved_fraction'] for x in sh], 3)} | {fmt_mse([r['com_shift_mm'][0] for r in per_run], 2)} |")
+                     f"{fmt_mse([x['moved_fraction'] for x in sh], 3)} | {fmt_mse([r['com_shift_mm'][0] for r in per_run], 2)} | "
+                     f"{fmt_mse([r['steepest_surface_deg'] for r in per_run], 1)} |")
     lines.append("")
     if os.path.exists(os.path.join(out_dir, "fig_roll_study.png")):
         lines += ["![plate load amplitude](fig_roll_study.png)", ""]
