@@ -86,6 +86,7 @@ add_library(orehold_app STATIC
   app/run/janssen.cpp
   app/run/limits.cpp
   app/run/pour.cpp
+  app/run/pressure_history.cpp
   app/run/progress.cpp
   app/run/rule_compare.cpp
   app/run/wall_results.cpp
@@ -93,6 +94,7 @@ add_library(orehold_app STATIC
   app/run/run_figures.cpp
   app/run/run_outputs.cpp
   app/run/runner.cpp
+  app/run/run_history.cpp
   app/run/run_shift.cpp
   app/run/shift_detector.cpp
   app/run/take_out.cpp
@@ -188,6 +190,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_scenario_errors.cpp
     tests/test_threads.cpp
     tests/test_box2d_contained.cpp
+    tests/test_pressure_history.cpp
     tests/test_shift_detector.cpp
     tests/test_sphere.cpp
     tests/test_tilt.cpp

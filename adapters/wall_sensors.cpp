@@ -11,6 +11,11 @@
 
 namespace oh {
 
+int wallBinCount(double length_m, const WallSensorDef& def)
+{
+    return def.bin_length_m > 0 ? std::max(1, int(std::ceil(length_m / def.bin_length_m - 1e-9))) : def.bins;
+}
+
 WallSensors::WallSensors(const World& world, const WallSensorDef& def) : WallSensors(world.walls(), def) {}
 
 WallSensors::WallSensors(const std::vector<WallDef>& walls, const WallSensorDef& def) : def_(def)
@@ -24,8 +29,7 @@ WallSensors::WallSensors(const std::vector<WallDef>& walls, const WallSensorDef&
     for (const WallDef& w : walls) {
         Bins b;
         b.length_m = (w.p1 - w.p0).norm();
-        const int n = def.bin_length_m > 0 ? std::max(1, int(std::ceil(b.length_m / def.bin_length_m - 1e-9)))
-                                           : def.bins;
+        const int n = wallBinCount(b.length_m, def);
         b.bin_m = def.bin_length_m > 0 ? def.bin_length_m : b.length_m / n;
         b.fn.assign(n, 0.0);
         b.ft.assign(n, 0.0);

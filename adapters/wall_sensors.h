@@ -27,6 +27,9 @@ struct WallProfile {
     double window_s = 0;                 ///< averaging window actually covered
 };
 
+/// The bins wall sensors cut a wall of this length into.
+int wallBinCount(double length_m, const WallSensorDef& def);
+
 class WallSensors {
 public:
     WallSensors(const World& world, const WallSensorDef& def);
@@ -45,6 +48,8 @@ public:
     /// Means over the window so far, for wall w.
     WallProfile profile(int w, double t_s) const;
     size_t wallCount() const { return bins_.size(); }
+    /// Steps observed since the last reset.
+    long steps() const { return steps_; }
 
     /// The running sums, for checkpoints (binary, this machine's layout).
     void save(std::ostream& out) const;

@@ -35,6 +35,8 @@ void syncToDisk(const std::string& tmp, const std::string& path)
 
 } // namespace
 
+std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
+
 std::string temporaryPath(const std::string& path)
 {
     return fmt::format("{}.tmp.{}", path, ::getpid());

@@ -10,6 +10,9 @@
 
 namespace oh {
 
+/// dir/name.
+std::string inDir(const std::string& dir, const std::string& name);
+
 /// The name written to before the rename: path + ".tmp.<pid>".
 std::string temporaryPath(const std::string& path);
 

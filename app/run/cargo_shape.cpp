@@ -55,6 +55,26 @@ CargoShape cargoShape(const Particles& p, const SurfaceProfile& s)
     return c;
 }
 
+CargoInHold cargoInHold(const std::vector<Vec2>& pos, const std::vector<double>& radius,
+                        const std::vector<double>& mass, double x0_m, double x1_m, double bin_m)
+{
+    CargoInHold c;
+    double total = 0;
+    Vec2 moment = Vec2::Zero();
+    for (size_t i = 0; i < pos.size(); ++i) total += mass[i], moment += mass[i] * pos[i];
+    if (total > 0) c.com_x_m = moment.x() / total, c.com_y_m = moment.y() / total;
+    SurfaceProfile s;
+    s.x0_m = x0_m, s.bin_m = bin_m;
+    s.top_m = columnTops(pos, radius, x0_m, bin_m, std::max(1, int(std::ceil((x1_m - x0_m) / bin_m))));
+    size_t first = 0, last = s.top_m.size();
+    while (first < last && !std::isfinite(s.top_m[first])) ++first;
+    while (last > first && !std::isfinite(s.top_m[last - 1])) --last;
+    if (last - first < 3) return c;
+    const SurfaceFit fit = sideFit(s, first, last - 1);
+    if (fit.columns >= 3) c.surface_angle_deg = -fit.angle_deg;
+    return c;
+}
+
 nlohmann::json cargoJson(const CargoShape& c)
 {
     return {{"mass_kg_m", c.mass_kg_m},

@@ -40,6 +40,18 @@ CargoShape cargoShape(const Particles& p, const SurfaceProfile& profile);
 
 nlohmann::json cargoJson(const CargoShape& c);
 
+/// The cargo in the hold's own axes, at one instant of a motion (series.csv): its centre of mass,
+/// and the angle of its whole surface to the hold's horizontal, a least-squares line through the
+/// profile's bins (kSideTrim of its extent left out at each end), > 0 rising towards +x.
+struct CargoInHold {
+    double com_x_m = NAN, com_y_m = NAN;
+    double surface_angle_deg = NAN;  ///< NaN with fewer than 3 bins
+};
+
+/// `pos`: the particles' positions taken to the hold's axes; bins of bin_m from x0 to x1.
+CargoInHold cargoInHold(const std::vector<Vec2>& pos, const std::vector<double>& radius,
+                        const std::vector<double>& mass, double x0_m, double x1_m, double bin_m);
+
 /// Rows "state,x_m,top_m" for the bins holding particles (x: the bin's centre).
 std::string surfaceCsvRows(const std::string& state, const SurfaceProfile& profile);
 

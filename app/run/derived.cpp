@@ -14,16 +14,22 @@
 
 namespace oh {
 
-std::vector<double> columnTops(const Particles& p, double x0, double column, int n)
+std::vector<double> columnTops(const std::vector<Vec2>& pos, const std::vector<double>& radius, double x0,
+                               double column, int n)
 {
     std::vector<double> top(n, -INFINITY);
-    for (size_t i = 0; i < p.size(); ++i) {
-        const double x = p.pos[i].x() - x0;
+    for (size_t i = 0; i < pos.size(); ++i) {
+        const double x = pos[i].x() - x0;
         if (x < 0 || x > n * column) continue;
         const int k = std::min(n - 1, int(x / column));
-        top[k] = std::max(top[k], p.pos[i].y() + p.radius[i]);
+        top[k] = std::max(top[k], pos[i].y() + radius[i]);
     }
     return top;
+}
+
+std::vector<double> columnTops(const Particles& p, double x0, double column, int n)
+{
+    return columnTops(p.pos, p.radius, x0, column, n);
 }
 
 double surfaceHeight(const World& w, double x0, double x1, double column_m)

@@ -10,7 +10,11 @@ namespace oh {
 
 nlohmann::json derivedJson(const ScenarioDef& s, const World& w);
 
-/// The highest particle top in each of n columns of width `column` from x0 (-inf where empty).
+/// The highest particle top in each of n columns of width `column` from x0 (-inf where empty),
+/// for particles at `pos` (in whatever frame the caller holds them).
+std::vector<double> columnTops(const std::vector<Vec2>& pos, const std::vector<double>& radius, double x0,
+                               double column, int n);
+/// The same for the particles where they are.
 std::vector<double> columnTops(const Particles& p, double x0, double column, int n);
 
 /// Height of the free surface: the mean over columns (one largest diameter wide) of the highest

@@ -7,6 +7,7 @@
 
 #include "errors.h"
 #include "run/energy_report.h"
+#include "wall_sensors.h"
 
 namespace oh {
 
@@ -17,9 +18,14 @@ Footprint footprint(const ScenarioDef& s)
     const double sim_s = simulatedAtMostS(s, f.particles);
     const OutputDef& o = s.output;
     f.frames = (o.frame_every_s > 0 ? int(std::min(1e9, std::floor(sim_s / o.frame_every_s))) + 1 : 0) + 1;
-    // series.csv's columns (runner.cpp's seriesColumns): time, energy, contacts, count, phase, two per wall.
-    const double columns = 5.0 + 2.0 * double(containerWalls(s).size()) + (s.motion.active ? 5 : 0) +
-                           (s.shift.detect ? 2 : 0) + (o.energy ? double(energySeriesColumns().size()) : 0);
+    // series.csv's columns (runner.cpp's seriesColumns): time, energy, contacts, count, phase, two per wall;
+    // with a motion also bins.csv's (pressure_history.h): two times, per wall its force and its bins.
+    double columns = 5.0 + 2.0 * double(containerWalls(s).size()) + (s.motion.active ? 8 : 0) +
+                     (s.shift.detect ? 2 : 0) + (o.energy ? double(energySeriesColumns().size()) : 0);
+    if (s.motion.active) {
+        columns += 2;
+        for (const WallDef& w : containerWalls(s)) columns += 1 + wallBinCount((w.p1 - w.p0).norm(), s.sensors.walls);
+    }
     const double series_values = (sim_s / o.series_every_s + 1) * columns;
     f.memory_bytes = kBaseMemoryBytes + f.particles * kMemoryBytesPerParticle + series_values * kSeriesBytesPerValue;
     const double frame_bytes = f.particles * (kPageFrameBytesPerParticle + (o.vtk ? kVtkFrameBytesPerParticle : 0)) +

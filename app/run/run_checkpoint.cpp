@@ -78,6 +78,7 @@ void Runner::writeCheckpoint() const
     out.write(reinterpret_cast<const char*>(&bins), sizeof bins);
     out.write(reinterpret_cast<const char*>(fill_profile_.top_m.data()), std::streamsize(bins * sizeof(double)));
     shift_.save(out);
+    if (history_) history_->save(out);
     writeFileAtomically(checkpointPath(opt_.out_dir), sealCheckpoint(out.str(), checkpointStamp(sc_)));
 }
 
@@ -110,6 +111,7 @@ void Runner::readCheckpoint()
     fill_profile_.top_m.resize(bins);
     for (double& v : fill_profile_.top_m) v = r.get<double>();
     shift_.load(r.in, path, payload.size() - size_t(r.in.tellg()));
+    if (history_) history_->load(r.in, path, payload.size() - size_t(r.in.tellg()));
     if (uint64_t(r.in.tellg()) != payload.size()) throw InputError(fmt::format("{}: checkpoint has bytes left over", path));
 }
 

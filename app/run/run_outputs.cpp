@@ -20,8 +20,6 @@
 namespace oh {
 namespace {
 
-std::string inDir(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
-
 nlohmann::json fitJson(const SurfaceFit& f, const char* method)
 {
     return {{"angle_deg", f.angle_deg}, {"angle_se_deg", f.angle_se_deg}, {"residual_m", f.residual_m},
@@ -156,6 +154,7 @@ std::vector<ExpectOutcome> Runner::writeResults() const
         {"window_s", sc_.sensors.window_s},
     };
     if (rule) results["rule"] = ruleBasisJson(*rule);
+    historyResults(results["walls"], results);
     SurfaceProfile final_profile;
     results["cargo"] = {{"after_fill", cargoJson(clock_.after_fill)}, {"final", cargoJson(cargoNow(final_profile))}};
     writeFileAtomically(inDir(dir, "surface.csv"), "state,x_m,top_m\n" + surfaceCsvRows("after_fill", fill_profile_) +

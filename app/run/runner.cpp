@@ -33,7 +33,9 @@ std::vector<std::string> seriesColumns(const World& w, bool motion, bool shift, 
         cols.push_back(wd.name + "_fy_n_m");
     }
     if (motion)
-        for (const char* c : {"roll_deg", "sway_m", "heave_m", "hold_ay_m_s2", "hold_az_m_s2"}) cols.push_back(c);
+        for (const char* c : {"roll_deg", "sway_m", "heave_m", "hold_ay_m_s2", "hold_az_m_s2", "cargo_x_m", "cargo_y_m",
+                              "surface_angle_deg"})
+            cols.push_back(c);
     if (shift) cols.insert(cols.end(), {"tilt_deg", "shift_moved_fraction"});
     if (energy) cols.insert(cols.end(), energySeriesColumns().begin(), energySeriesColumns().end());
     return cols;
@@ -86,6 +88,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
         if (e.trim()) trims_.push_back(e);
     std::stable_sort(trims_.begin(), trims_.end(), [](const EventDef& a, const EventDef& b) { return a.at_s < b.at_s; });
     sensors_ = std::make_unique<WallSensors>(*world_, sc_.sensors.walls);
+    if (sc_.motion.active) history_ = std::make_unique<PressureHistory>(*world_, sc_.sensors.walls);
     series_ = CsvTable(seriesColumns(*world_, sc_.motion.active, sc_.shift.detect, sc_.output.energy));
     // A run killed while writing leaves NAME.tmp.PID beside its files: never results, so gone.
     removeTemporaries(opt_.out_dir);
@@ -150,6 +153,7 @@ void Runner::stepOnce()
     ++clock_.steps_run;
     clock_.particle_steps += double(world_->particles().size());
     if (clock_.phase == Phase::measure) sensors_->observe(*world_);
+    if (history_ && history_->started()) history_->observe(*world_);
     // Every step, so that when a particle leaves does not depend on output.series_every.
     removeSunkParticles();
     if (clock_.phase == Phase::main) applyTrims();
@@ -198,6 +202,7 @@ void Runner::phaseLogic()
             clock_.t0_s = t;
             clock_.after_fill = cargoNow(fill_profile_);
             applyEvents(t);
+            if (history_) history_->start(t);
             clock_.phase = Phase::main;
         }
         return;
@@ -354,7 +359,10 @@ void Runner::sampleSeries()
     if (sc_.motion.active) {
         const MotionState m = motion_.at(w.time() - clock_.t0_s);  // at rest before t0 (NaN: outside)
         const Vec2 a = holdAcceleration(m);
-        for (double v : {m.roll_rad * 180 / M_PI, m.offset_m.x(), m.offset_m.y(), a.x(), a.y()}) row.push_back(v);
+        const CargoInHold c = cargoInHoldNow();
+        for (double v : {m.roll_rad * 180 / M_PI, m.offset_m.x(), m.offset_m.y(), a.x(), a.y(), c.com_x_m, c.com_y_m,
+                         c.surface_angle_deg})
+            row.push_back(v);
     }
     if (sc_.shift.detect) row.insert(row.end(), {containerAngleDeg(w.time()), shift_.movedFraction()});
     if (sc_.output.energy) {
@@ -362,6 +370,7 @@ void Runner::sampleSeries()
         row.insert(row.end(), energy.begin(), energy.end());
     }
     series_.addRow(row);
+    sampleHistory();
     clock_.next_series_s += sc_.output.series_every_s;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Carries out a scenario's procedure on a World: fill (at once, in layers, each settled, or
 // poured from a spout), events (remove a wall, tilt by walls or by gravity, trim), an optional final settle, and a measuring
-// window in which the wall sensors average. Writes the run folder (run_outputs.cpp) and
+// window in which the wall sensors average; with a ship motion, the pressure histories. Writes the run folder (run_outputs.cpp) and
 // checkpoints (run_checkpoint.cpp), from which `orehold resume` continues bit for bit.
 #include <atomic>
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "run/cargo_shape.h"
 #include "run/checkpoint_file.h"
 #include "run/pour.h"
+#include "run/pressure_history.h"
 #include "run/shift_detector.h"
 #include "run/tilt_schedule.h"
 #include "scenario/scenario.h"
@@ -47,6 +48,7 @@ struct RunClock {
     int32_t trims_done = 0;         ///< trim events applied (in the order of their times)
     int64_t trimmed_particles = 0;
     double trimmed_mass_kg_m = 0;
+    double roll_extreme_rad[2] = {0, 0};  ///< the largest roll pictured so far, port and starboard side down
 };
 
 struct RunOptions {
@@ -99,6 +101,14 @@ private:
     double containerAngleDeg(double t) const;
     /// results.shift_* for summary.json; prints the onset.
     nlohmann::json shiftResults() const;
+    /// The pressure history's interval closed at a series sample, and the picture when the roll is
+    /// at an extreme (run_history.cpp).
+    void sampleHistory();
+    /// The cargo's centre of mass and surface angle in the hold's axes, now.
+    CargoInHold cargoInHoldNow() const;
+    HistoryWindow historyWindow() const;
+    /// Each wall's `history`, results.pressure_history, and bins.csv.
+    void historyResults(nlohmann::json& walls, nlohmann::json& results) const;
     void writeFrame();
     void writePage() const;
     void writeCheckpoint() const;
@@ -121,6 +131,7 @@ private:
     SurfaceProfile fill_profile_;       ///< the surface when the fill had settled (checkpointed)
     ShipMotion motion_;                 ///< [motion], from t0 (none before applyEvents)
     ShiftDetector shift_;
+    std::unique_ptr<PressureHistory> history_;  ///< with a [motion]
     double last_progress_wall_ = -1e9;
     double session_start_wall_ = 0;
     int64_t session_start_steps_ = 0;
