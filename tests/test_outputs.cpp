@@ -230,3 +230,41 @@ TEST_CASE("outputs: snapshot writes a PNG and an SVG for every colour field")
                          InputError);
     CHECK_FALSE(fs::exists(dir / "x.png"));
 }
+
+TEST_CASE("outputs: snapshot pressure bars, one per loaded bin, and a turned view")
+{
+    TempDir dir;
+    const World w = test::outputScene();
+    SnapshotDef def;
+    def.force_chains = false;
+    WallSensorDef bins;
+    bins.bins = 4;
+    WallSensors sensors(w, bins);
+    sensors.observe(w);
+    size_t loaded = 0;
+    for (size_t k = 0; k < w.walls().size(); ++k) {
+        def.wall_pressure.push_back(sensors.profile(int(k), w.time()));
+        for (double p : def.wall_pressure.back().normal_pa) loaded += p > 0;
+    }
+    REQUIRE(loaded >= 3);
+    REQUIRE(loaded < 12);  // some bins empty: those get no bar
+    renderSnapshot(w, def, "", dir / "bars.svg");
+    const std::string svg = readFile(dir / "bars.svg");
+    size_t bars = 0;
+    for (size_t at = svg.find("fill-opacity:0.75"); at != std::string::npos; at = svg.find("fill-opacity:0.75", at + 1)) ++bars;
+    CHECK(bars == loaded);
+
+    // The 0.1 m x 0.2 m box turned a quarter: wider than tall (upright it is twice as tall as wide).
+    auto pngSize = [](const std::string& png) {  // IHDR: width and height, big-endian, at bytes 16 and 20
+        auto be = [&](size_t at) { return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+                                          (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3])); };
+        return std::pair<uint32_t, uint32_t>(be(16), be(20));
+    };
+    SnapshotDef plain;
+    renderSnapshot(w, plain, dir / "upright.png", "");
+    plain.view_angle_rad = M_PI / 2;
+    renderSnapshot(w, plain, dir / "turned.png", "");
+    const auto upright = pngSize(readFile(dir / "upright.png")), turned = pngSize(readFile(dir / "turned.png"));
+    CHECK(upright.second > upright.first);
+    CHECK(turned.second < turned.first);
+}

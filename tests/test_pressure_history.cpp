@@ -122,6 +122,7 @@ duration = "5 s"
 [[motion.roll]]
 amplitude = "20 deg"
 period = "1 s"
+phase = "30 deg"
 )";
 
 nlohmann::json runDiscInV(const fs::path& dir, const std::string& frame, double stop_at = INFINITY, bool resume = false)
@@ -147,9 +148,10 @@ TEST_CASE("a disc in a V rolling slowly: the plates' force histories as in close
     // Quasi-static (the contact's period is microseconds, the roll's 1 s), the disc at the roll's
     // centre: hold-frame gravity g(-sin th, -cos th) on the plates of normals (1, 1)/sqrt2 (left)
     // and (-1, 1)/sqrt2 gives N_left = W (cos th + sin th) / sqrt2, N_right = W (cos th - sin th) / sqrt2,
-    // W the disc's weight. With th = A sin(w t): cos th = J0(A) + 2 J2(A) cos(2 w t) + ..., sin th =
-    // 2 J1(A) sin(w t) + ..., so over whole periods mean = W J0 / sqrt2, the first harmonic
-    // sqrt2 W J1 (left in phase with the roll, right in opposition), the second sqrt2 W J2. Measured
+    // W the disc's weight. With th = A sin(x), x = w t + 30 deg: cos th = J0(A) + 2 J2(A) cos(2 x) + ...,
+    // sin th = 2 J1(A) sin(x) + ..., so over whole periods mean = W J0 / sqrt2, the first harmonic
+    // sqrt2 W J1 (left in phase with the roll, right in opposition: the lags count from the roll's
+    // own phase), the second sqrt2 W J2. Measured
     // (both frames): mean to 1e-8, first harmonic 3e-4 low and second 7e-4 (the samples are means over
     // 0.01 s intervals, and peaks fall between them), lags 0.002 deg, extremes 5e-4. Asked: 0.1 %,
     // 0.2 %, 1 %, 0.1 deg, 0.1 %.

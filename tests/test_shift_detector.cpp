@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -188,6 +189,36 @@ nlohmann::json runSquare(const fs::path& dir, double stop_at, bool resume = fals
     return nlohmann::json::parse(slurp(dir / "summary.json"))["results"];
 }
 
+struct Spread {
+    int rows = 0;
+    double x_m = 0, y_m = 0;
+};
+
+/// The range of series.csv's cargo centre of mass (hold axes) over the rows whose |roll| lies
+/// between lo and hi deg.
+Spread cargoSpreadWhileRoll(const fs::path& series, double lo_deg, double hi_deg)
+{
+    std::istringstream in(slurp(series));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> head;
+    for (std::istringstream h(line); std::getline(h, line, ',');) head.push_back(line);
+    auto column = [&](const char* name) { return size_t(std::find(head.begin(), head.end(), name) - head.begin()); };
+    const size_t roll = column("roll_deg"), cx = column("cargo_x_m"), cy = column("cargo_y_m");
+    REQUIRE(std::max({roll, cx, cy}) < head.size());
+    Spread s;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        for (std::istringstream r(line); std::getline(r, line, ',');) v.push_back(std::stod(line));
+        if (std::abs(v[roll]) < lo_deg || std::abs(v[roll]) > hi_deg) continue;
+        ++s.rows;
+        x0 = std::min(x0, v[cx]), x1 = std::max(x1, v[cx]), y0 = std::min(y0, v[cy]), y1 = std::max(y1, v[cy]);
+    }
+    s.x_m = x1 - x0, s.y_m = y1 - y0;
+    return s;
+}
+
 } // namespace
 
 TEST_CASE("a square on a floor tilting by walls starts to slide at atan(mu), as the detector reports")
@@ -247,6 +278,12 @@ TEST_CASE("the square on the floor of a rolling hold starts to slide near atan(m
         const double tau = std::cbrt(6 * r["shift_displacement_limit_m"].get<double>() * std::cos(theta_c) / (9.81 * w));
         CHECK(onset_deg[k] == doctest::Approx((theta_c + w * tau) * 180 / M_PI).epsilon(0.05 / 21).scale(0));
         CHECK(r["shift_moved_fraction"].get<double>() == 1.0);
+        // Before it slides the square stays put in the hold's axes (series.csv's cargo_x_m, cargo_y_m),
+        // while in the inertial frame it rises 190 mm x sin(roll) with the floor.
+        const Spread spread = cargoSpreadWhileRoll(dir / "series.csv", 1.0, 15.0);
+        CHECK(spread.rows > 100);
+        CHECK(spread.x_m < 1e-4);
+        CHECK(spread.y_m < 1e-4);
         fs::remove_all(dir);
     }
     // The frames solve the same motion: the onsets within a sample (0.01 deg) or two.

@@ -102,8 +102,7 @@ void PressureHistory::sample(double t_s)
         row.insert(row.end(), last_[w].normal_pa.begin(), last_[w].normal_pa.end());
     }
     table_.addRow(row);
-    sensors_.reset(t_s);
-    from_s_ = t_s;
+    start(t_s);  // the next interval
 }
 
 nlohmann::json PressureHistory::wallJson(int w, const HistoryWindow& window) const

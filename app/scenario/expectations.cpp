@@ -34,6 +34,7 @@ const std::vector<std::string>& resultKeys()
         "rule", "cargo", "trim", "pour",  // rule: boxes and holds; pour: fill = pour only
         "shift_onset_deg", "shift_onset_s", "shift_moved_fraction", "shift_displacement_limit_m",
         "shift_criterion",   // shift_*: with [shift] detect = true
+        "pressure_history",  // with a [motion]
         "energy"};           // with output.energy = true
     return keys;
 }
