@@ -145,6 +145,19 @@ TEST_CASE("rule beside DEM in a box: rho g (z_C - z) on the floor, K_c = 1 - sin
             const std::string& name = w.walls()[k].name;
             const double want = name == "left" ? left : name == "right" ? -left : 0.0;
             CHECK(rr->plates[k].roll_force_n_m == doctest::Approx(want).epsilon(1e-3).scale(left));
+            // Bin by bin, at the bin's centre (x, z): rho (0.25 (g sin theta + alpha z) (x_G - x) + K_c alpha
+            // (0.05 - x) (z_C - z)) below z_C, 0 above (the integral above: the left wall, x = 0).
+            const WallProfile prof = s.profile(int(k), w.time());
+            REQUIRE(rr->plates[k].roll_pa.size() == prof.centre_m.size());
+            const WallDef& wd = w.walls()[k];
+            for (size_t b = 0; b < prof.centre_m.size(); ++b) {
+                const Vec2 c = wd.p0 + prof.centre_m[b] * (wd.p1 - wd.p0).normalized();
+                const double x = c.x(), z = c.y(), k_c = rr->plates[k].k_c;
+                const double at = z >= z_c ? 0.0
+                                           : rho * (0.25 * (g * std::sin(theta) + alpha * z) * (x_g - x) +
+                                                    k_c * alpha * (0.05 - x) * (z_c - z));
+                CHECK(rr->plates[k].roll_pa[b] == doctest::Approx(at).epsilon(1e-9).scale(left));
+            }
         }
     }
     SUBCASE("heave alone: every plate's inertial force is its static force times a / g")

@@ -150,11 +150,16 @@ std::optional<RuleComparison> compareWithRule(const ScenarioDef& sc, const World
                 c.centre_m = roll_centre;
                 // The rule's axes: y to port (our -x), z up; a_Y is minus the transverse load
                 // toward port, a_Z the load downward (both signed so that P_BD grows where they push).
-                pr.roll_force_n_m = forceBelowSurface(a, b, pr.surface_m, [&](const Vec2& x) {
+                const auto inertial = [&](const Vec2& x) {
                     const Vec2 load = c.load(g, x);
                     return ruleInertialPa(r.bulk_density_kg_m3, pr.k_c, load.x(), -load.y(), -r.centre_across_m,
                                           -x.x(), pr.surface_m, x.y());
-                });
+                };
+                pr.roll_force_n_m = forceBelowSurface(a, b, pr.surface_m, inertial);
+                for (double s_m : prof.centre_m) {
+                    const Vec2 x = f.of(ws.a + s_m * along);
+                    pr.roll_pa.push_back(x.y() < pr.surface_m ? inertial(x) : 0.0);
+                }
             }
         }
         r.plates.push_back(std::move(pr));
@@ -174,7 +179,8 @@ nlohmann::json plateRuleJson(const PlateRule& p, const WallProfile& profile)
     return {{"alpha_deg", num(p.alpha_deg)}, {"k_c", num(p.k_c)}, {"surface_m", num(p.surface_m)},
             {"bins_below_surface", p.bins}, {"dem_mean_pa", num(p.dem_mean_pa)},
             {"rule_mean_pa", num(p.rule_mean_pa)}, {"ratio", num(p.ratio)}, {"max_ratio_bin", max_bin},
-            {"rule_force_n_m", num(p.rule_force_n_m)}, {"roll_force_n_m", num(p.roll_force_n_m)}};
+            {"rule_force_n_m", num(p.rule_force_n_m)}, {"roll_force_n_m", num(p.roll_force_n_m)},
+            {"roll_pa", p.roll_pa}};
 }
 
 nlohmann::json ruleBasisJson(const RuleComparison& r)

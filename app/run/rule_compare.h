@@ -26,6 +26,7 @@ struct PlateRule {
     double max_ratio = NAN;
     double rule_force_n_m = NAN;  ///< the static pressure integrated over the plate (N per metre of hold)
     double roll_force_n_m = NAN;  ///< with a roll load case: the inertial pressure P_BD, likewise
+    std::vector<double> roll_pa;  ///< with a roll load case: P_BD at each bin's centre (0 above z_C)
 };
 
 /// The rule's roll load case for a hold moving harmonically: at its largest roll to port (-x),
