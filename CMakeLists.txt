@@ -267,6 +267,9 @@ if(OREHOLD_BUILD_TESTS)
   orehold_python_with(OREHOLD_NUMPY_PYTHON numpy)
   add_test(NAME roll_study COMMAND ${OREHOLD_NUMPY_PYTHON} ${PROJECT_SOURCE_DIR}/tests/roll_study_test.py ${PROJECT_SOURCE_DIR}
                                    ${CMAKE_BINARY_DIR}/roll_study_test)
+  # tools/roll_bins.py's per-bin analysis (crest = amplitude cos(lag), seeds' means) on made-up runs.
+  add_test(NAME roll_bins COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/roll_bins_test.py ${PROJECT_SOURCE_DIR}
+                                  ${CMAKE_BINARY_DIR}/roll_bins_test)
   # tools/calibration_study.py's rule (ranking, 2-SE ties, the Fig. 5 slope) on made-up statistics.
   add_test(NAME calibration_study COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/calibration_study_test.py ${PROJECT_SOURCE_DIR})
   # tools/paper_analysis.py (the report's statistics, Janssen, tilt increments) with known answers.

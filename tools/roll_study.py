@@ -50,9 +50,10 @@ def point_name(amplitude_deg, period_s):
     return f"roll_{amplitude_deg:g}deg_{period_s:g}s"
 
 
-def point_toml(base, amplitude_deg, period_s, scale, rule_only=False):
+def point_toml(base, amplitude_deg, period_s, scale, rule_only=False, pictures=False):
     """rule_only: the roll cut to 1 ms (a fade in and out of 0.5 ms), so that the run ends on the
-    settled packing and its summary carries the class rule's inertial pressure for this roll."""
+    settled packing and its summary carries the class rule's inertial pressure for this roll;
+    pictures: output.pictures (the hold at the roll's extremes)."""
     cut = 'ramp = "0.5 ms"\nduration = "1 ms"\n' if rule_only else ""
     shift = "" if rule_only else "\n[shift]\ndetect = true\n"
     return f"""# Written by tools/roll_study.py: {base} rolling {amplitude_deg:g} deg at {period_s:g} s (full scale).
@@ -71,7 +72,8 @@ period = "{period_s:g} s"
 [output]
 series_every = "0.005 s"
 vtk = false
-pictures = false
+pictures = {"true" if pictures else "false"}
+frame_every = "0 s"
 """
 
 

@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""Bin by bin along the plates of a rolling hold: the DEM pressure's swing beside the class rule's
+inertial pressure, and the pictures at the extremes of the roll (issue 10's per-bin outputs).
+
+Runs one (amplitude, period) point of tools/roll_study.py (the model hold at 1:100 rolling in the
+hold frame about the rule's roll axis; full-scale period) for --seeds seeds with `orehold sweep`,
+with pictures, and reads each run's summary.json: per bin of each plate, the history over the
+full-amplitude window (the first harmonic's amplitude and its lag behind the roll, the mean) and
+the rule's inertial pressure P_BD at the bin (`rule.roll_pa`: the load case of the largest roll to
+port, on the packing at the end of the run). The DEM's change at that instant of the cycle is the
+first harmonic at the roll's crest, amplitude x cos(lag), signed as the rule's is (positive: the
+plate pressed harder). Means carry their standard error over the seeds; bins above the cargo's
+surface (where the rule gives 0 and the DEM nothing) are left out. Writes DIR/roll_bins.md,
+DIR/roll_bins.json, the seed-1 pictures at the two extremes, and, where matplotlib is installed,
+DIR/fig_roll_bins.png.
+
+  tools/roll_bins.py [--out DIR] [--amplitude DEG] [--period S] [--seeds N] [--jobs N] [--scenario FILE] [--analyse-only]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import roll_study  # noqa: E402
+
+ROOT = roll_study.ROOT
+SIDES = ["hopper_port", "hopper_stbd", "side_port", "side_stbd"]
+
+
+def bin_centres(run_dir):
+    """{wall: [bin centre along the wall, m]} from walls.csv."""
+    out = {}
+    with open(os.path.join(run_dir, "walls.csv")) as f:
+        for r in csv.DictReader(f):
+            out.setdefault(r["wall"], []).append(float(r["centre_m"]))
+    return out
+
+
+def run_bins(run_dir, plates):
+    """Per plate, per bin below the surface: centre, DEM mean, first-harmonic amplitude and lag,
+    the signed change at the roll's crest, and the rule's P_BD."""
+    summary = json.load(open(os.path.join(run_dir, "summary.json")))
+    centres = bin_centres(run_dir)
+    out = {}
+    for w in summary["results"]["walls"]:
+        if w["name"] not in plates:
+            continue
+        h, rule = w["history"]["bins"], w["rule"]
+        rows = []
+        for k, c in enumerate(centres[w["name"]]):
+            if rule["roll_pa"][k] == 0 or h["lag_deg"][k] is None:
+                continue
+            amp, lag = h["amplitude_1_pa"][k], h["lag_deg"][k]
+            rows.append({"bin": k, "centre_m": c, "mean_pa": h["mean_pa"][k], "amplitude_1_pa": amp, "lag_deg": lag,
+                         "crest_pa": amp * math.cos(math.radians(lag)), "rule_pa": rule["roll_pa"][k]})
+        out[w["name"]] = rows
+    return out
+
+
+def aggregate(per_run):
+    """Per plate and bin (bins every seed has): mean and SE over the seeds of each quantity."""
+    out = {}
+    for plate in per_run[0]:
+        common = set.intersection(*[{r["bin"] for r in run[plate]} for run in per_run])
+        rows = []
+        for k in sorted(common):
+            vals = [next(r for r in run[plate] if r["bin"] == k) for run in per_run]
+            row = {"bin": k, "centre_m": vals[0]["centre_m"], "seeds": len(vals)}
+            for key in ("mean_pa", "amplitude_1_pa", "crest_pa", "rule_pa"):
+                row[key] = roll_study.mean_se([v[key] for v in vals])
+            row["lag_deg"] = roll_study.mean_se(roll_study.unwrap_about_mean([v["lag_deg"] for v in vals]))
+            rows.append(row)
+        out[plate] = rows
+    return out
+
+
+def ms(pair, digits=0):
+    m, se = pair
+    return f"{m:.{digits}f} ± {se:.{digits}f}" if math.isfinite(se) else f"{m:.{digits}f}"
+
+
+def write_report(out_dir, agg, seeds, amplitude, period, base):
+    lines = [f"# Pressure bin by bin in a rolling hold: {amplitude:g} deg at {period:g} s (full scale)", "",
+             f"Written by `tools/roll_bins.py` from {seeds} seeds of `{os.path.relpath(base, ROOT)}` rolling in the hold "
+             "frame about the rule's roll axis (tools/roll_study.py's point). Per bin below the cargo's surface, mean ± SE "
+             "over the seeds: the DEM's mean pressure over the full-amplitude window, its first harmonic at the roll's "
+             "period (amplitude, lag behind the roll: 0 in phase, 180 in opposition), the DEM's change at the roll's crest "
+             "to port (amplitude x cos(lag)), and the class rule's inertial pressure P_BD for that roll (IACS CSR Pt 1 "
+             "Ch 4 Sec 6 [2], the load case of summary.json's `rule.roll_load_case`, f_b = 1), with their ratio. "
+             "Position: along the plate from its first point (scenarios/README.md, plate table of `orehold check`).", ""]
+    for plate, rows in agg.items():
+        lines += [f"## {plate}", "", "| bin | at (mm) | DEM mean (Pa) | DEM amplitude (Pa) | lag (deg) | DEM at crest (Pa) | rule P_BD (Pa) | DEM / rule |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for r in rows:
+            ratio = r["crest_pa"][0] / r["rule_pa"][0] if r["rule_pa"][0] else float("nan")
+            lines.append(f"| {r['bin']} | {1e3 * r['centre_m']:.0f} | {ms(r['mean_pa'])} | {ms(r['amplitude_1_pa'])} | "
+                         f"{ms(r['lag_deg'])} | {ms(r['crest_pa'])} | {ms(r['rule_pa'])} | {ratio:.2f} |")
+        lines.append("")
+    lines += ["Pictures (seed 1): `roll_port_down.png`, `roll_starboard_down.png` (the hold at the largest roll each way, "
+              "with a bar per bin outside each plate as long as the bin's mean pressure over one series interval).", ""]
+    with open(os.path.join(out_dir, "roll_bins.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def figure(out_dir, agg):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, axes = plt.subplots(1, len(agg), figsize=(4 * len(agg), 3.6), squeeze=False)
+    for ax, (plate, rows) in zip(axes[0], agg.items()):
+        x = [1e3 * r["centre_m"] for r in rows]
+        ax.errorbar(x, [r["crest_pa"][0] for r in rows], yerr=[r["crest_pa"][1] for r in rows], fmt="o-", ms=3,
+                    capsize=2, label="DEM at the crest")
+        ax.errorbar(x, [r["amplitude_1_pa"][0] for r in rows], yerr=[r["amplitude_1_pa"][1] for r in rows], fmt=".:",
+                    capsize=2, label="DEM amplitude")
+        ax.plot(x, [r["rule_pa"][0] for r in rows], "k--", label="rule P_BD")
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.set_title(plate)
+        ax.set_xlabel("along the plate (mm)")
+    axes[0][0].set_ylabel("pressure (Pa)")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig_roll_bins.png"), dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(ROOT, "runs", "roll_bins"))
+    ap.add_argument("--amplitude", type=float, default=15.0, help="roll amplitude, deg")
+    ap.add_argument("--period", type=float, default=roll_study.DESIGN_PERIOD_S, help="full-scale roll period, s")
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "hold", "model_hold.toml"))
+    ap.add_argument("--orehold", default=os.path.join(ROOT, "build", "orehold"))
+    ap.add_argument("--scale", type=float, default=roll_study.MODEL_SCALE)
+    ap.add_argument("--analyse-only", action="store_true", help="read the runs already in --out")
+    a = ap.parse_args()
+    base = os.path.abspath(a.scenario)
+    os.makedirs(a.out, exist_ok=True)
+    name = roll_study.point_name(a.amplitude, a.period)
+    toml = os.path.join(a.out, name + ".toml")
+    with open(toml, "w") as f:
+        f.write(roll_study.point_toml(base, a.amplitude, a.period, a.scale, pictures=True))
+    done = roll_study.sweep_runs(a.orehold, toml, os.path.join(a.out, name), a.seeds, a.jobs, a.analyse_only)
+    per_run = [run_bins(d, SIDES) for d in done]
+    agg = aggregate(per_run)
+    for picture in ("roll_port_down.png", "roll_starboard_down.png"):
+        src = os.path.join(done[0], "pictures", picture)
+        if os.path.exists(src):
+            shutil.copy(src, os.path.join(a.out, picture))
+    write_report(a.out, agg, len(done), a.amplitude, a.period, base)
+    figure(a.out, agg)
+    with open(os.path.join(a.out, "roll_bins.json"), "w") as f:
+        json.dump({"amplitude_deg": a.amplitude, "period_s": a.period, "seeds": len(done), "plates": agg}, f, indent=1)
+    print(f"{a.out}/roll_bins.md")
+
+
+if __name__ == "__main__":
+    main()
