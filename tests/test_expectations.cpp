@@ -66,7 +66,8 @@ TEST_CASE("[[expect]]: bad entries name the file, the line and the key")
     CHECK(errorOf("[[expect]]\nkey = \"angle\"\nmin = 1.0\n") ==
           ":4: expect[0].key: \"angle\": no result \"angle\" (allowed: particles, removed_particles, total_mass_kg_m, "
           "weight_n_m, surface_height_m, bulk_density_kg_m3, walls, force_balance, kinetic_energy_j_m, surface_fit, surface_sampled, window_s, janssen, "
-          "rule, cargo, trim, pour, shift_onset_deg, shift_onset_s, shift_moved_fraction, shift_displacement_limit_m, shift_criterion, energy)");
+          "rule, cargo, trim, pour, shift_onset_deg, shift_onset_s, shift_moved_fraction, shift_displacement_limit_m, shift_criterion, "
+          "pressure_history, energy)");
     CHECK(errorOf("[[expect]]\nkey = \"walls.front.normal_force_n_m\"\nmin = 1.0\n").find(
               ":4: expect[0].key: \"walls.front.normal_force_n_m\": expected walls.<wall>.<field> with <wall> one of bottom, left, right") == 0);
     CHECK(errorOf("[[expect]]\nkey = \"force_balance\"\nmin = 2.0\nmax = 1.0\n") == ":6: expect[0].max: 1 is below min = 2");

@@ -66,6 +66,7 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     for (const auto& [k, v] : s["results"].items()) keys.push_back(k);
     std::vector<std::string> known = resultKeys();
     known.erase(std::find(known.begin(), known.end(), "pour"));  // fill = pour only
+    known.erase(std::find(known.begin(), known.end(), "pressure_history"));  // with a [motion] only
     // ... less the shift detector's, written with [shift] only (tests/test_shift_detector.cpp).
     known.erase(std::remove_if(known.begin(), known.end(), [](const std::string& k) { return k.rfind("shift_", 0) == 0; }),
                 known.end());
