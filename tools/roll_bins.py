@@ -10,9 +10,11 @@ the rule's inertial pressure P_BD at the bin (`rule.roll_pa`: the load case of t
 port, on the packing at the end of the run). The DEM's change at that instant of the cycle is the
 first harmonic at the roll's crest, amplitude x cos(lag), signed as the rule's is (positive: the
 plate pressed harder). Means carry their standard error over the seeds; bins above the cargo's
-surface (where the rule gives 0 and the DEM nothing) are left out. Writes DIR/roll_bins.md,
+surface (where the rule gives 0) are left out; a bin that no particle touched over the window
+counts with no swing (amplitude and crest 0) and no lag. Writes DIR/roll_bins.md,
 DIR/roll_bins.json, the seed-1 pictures at the two extremes, and, where matplotlib is installed,
-DIR/fig_roll_bins.png.
+DIR/fig_roll_bins.png. Also the cargo's centre of mass and surface angle in the hold's axes over
+time (series.csv), their swing over the window and what is left at the end, and DIR/fig_roll_cargo.png.
 
   tools/roll_bins.py [--out DIR] [--amplitude DEG] [--period S] [--seeds N] [--jobs N] [--scenario FILE] [--analyse-only]
 """
@@ -52,17 +54,40 @@ def run_bins(run_dir, plates):
         h, rule = w["history"]["bins"], w["rule"]
         rows = []
         for k, c in enumerate(centres[w["name"]]):
-            if rule["roll_pa"][k] == 0 or h["lag_deg"][k] is None:
+            if rule["roll_pa"][k] == 0:
                 continue
+            # A bin no particle touched in the window is flat: no swing, no phase (lag None).
             amp, lag = h["amplitude_1_pa"][k], h["lag_deg"][k]
+            crest = 0.0 if lag is None else amp * math.cos(math.radians(lag))
             rows.append({"bin": k, "centre_m": c, "mean_pa": h["mean_pa"][k], "amplitude_1_pa": amp, "lag_deg": lag,
-                         "crest_pa": amp * math.cos(math.radians(lag)), "rule_pa": rule["roll_pa"][k]})
+                         "crest_pa": crest, "rule_pa": rule["roll_pa"][k]})
         out[w["name"]] = rows
     return out
 
 
+def run_cargo(run_dir):
+    """The cargo in the hold's axes over the run (series.csv): the change of its centre of mass
+    across (mm) and of its surface angle (deg) from the motion's start, against time in roll
+    periods; their largest swing over the full-amplitude window, and what is left at the end."""
+    summary = json.load(open(os.path.join(run_dir, "summary.json")))
+    series = roll_study.read_series(os.path.join(run_dir, "series.csv"))
+    motion = summary["scenario"]["motion"]
+    t0, ramp, duration = summary["timings"]["events_start_s"], motion["ramp_s"], motion["duration_s"]
+    period = summary["results"]["pressure_history"]["period_s"]
+    start = min(range(len(series["t_s"])), key=lambda k: abs(series["t_s"][k] - t0))
+    x0, a0 = series["cargo_x_m"][start], series["surface_angle_deg"][start]
+    rows = [(t, 1e3 * (x - x0), a - a0) for t, x, a in zip(series["t_s"], series["cargo_x_m"], series["surface_angle_deg"])
+            if t >= t0]
+    window = [r for r in rows if t0 + ramp <= r[0] <= t0 + duration - ramp]
+    return {"periods": [(r[0] - t0) / period for r in rows], "com_mm": [r[1] for r in rows], "angle_deg": [r[2] for r in rows],
+            "com_swing_mm": 0.5 * (max(r[1] for r in window) - min(r[1] for r in window)),
+            "angle_swing_deg": 0.5 * (max(r[2] for r in window) - min(r[2] for r in window)),
+            "com_end_mm": rows[-1][1], "angle_end_deg": rows[-1][2]}
+
+
 def aggregate(per_run):
-    """Per plate and bin (bins every seed has): mean and SE over the seeds of each quantity."""
+    """Per plate and bin (bins below the surface in every seed): mean and SE over the seeds of
+    each quantity, a flat bin's swing counted as 0; the lag over the seeds whose bin has one."""
     out = {}
     for plate in per_run[0]:
         common = set.intersection(*[{r["bin"] for r in run[plate]} for run in per_run])
@@ -72,7 +97,9 @@ def aggregate(per_run):
             row = {"bin": k, "centre_m": vals[0]["centre_m"], "seeds": len(vals)}
             for key in ("mean_pa", "amplitude_1_pa", "crest_pa", "rule_pa"):
                 row[key] = roll_study.mean_se([v[key] for v in vals])
-            row["lag_deg"] = roll_study.mean_se(roll_study.unwrap_about_mean([v["lag_deg"] for v in vals]))
+            lags = [v["lag_deg"] for v in vals if v["lag_deg"] is not None]
+            row["lag_seeds"] = len(lags)
+            row["lag_deg"] = roll_study.mean_se(roll_study.unwrap_about_mean(lags)) if lags else (float("nan"), float("nan"))
             rows.append(row)
         out[plate] = rows
     return out
@@ -83,7 +110,11 @@ def ms(pair, digits=0):
     return f"{m:.{digits}f} ± {se:.{digits}f}" if math.isfinite(se) else f"{m:.{digits}f}"
 
 
-def write_report(out_dir, agg, seeds, amplitude, period, base):
+def cargo_summary(cargo):
+    return {k: roll_study.mean_se([c[k] for c in cargo]) for k in ("com_swing_mm", "angle_swing_deg", "com_end_mm", "angle_end_deg")}
+
+
+def write_report(out_dir, agg, seeds, amplitude, period, base, cargo=None):
     lines = [f"# Pressure bin by bin in a rolling hold: {amplitude:g} deg at {period:g} s (full scale)", "",
              f"Written by `tools/roll_bins.py` from {seeds} seeds of `{os.path.relpath(base, ROOT)}` rolling in the hold "
              "frame about the rule's roll axis (tools/roll_study.py's point). Per bin below the cargo's surface, mean ± SE "
@@ -97,9 +128,21 @@ def write_report(out_dir, agg, seeds, amplitude, period, base):
                   "| --- | --- | --- | --- | --- | --- | --- | --- |"]
         for r in rows:
             ratio = r["crest_pa"][0] / r["rule_pa"][0] if r["rule_pa"][0] else float("nan")
+            lag = ms(r["lag_deg"]) if r["lag_seeds"] else "none"
+            if 0 < r["lag_seeds"] < r["seeds"]:
+                lag += f" ({r['lag_seeds']} seeds)"
             lines.append(f"| {r['bin']} | {1e3 * r['centre_m']:.0f} | {ms(r['mean_pa'])} | {ms(r['amplitude_1_pa'])} | "
-                         f"{ms(r['lag_deg'])} | {ms(r['crest_pa'])} | {ms(r['rule_pa'])} | {ratio:.2f} |")
+                         f"{lag} | {ms(r['crest_pa'])} | {ms(r['rule_pa'])} | {ratio:.2f} |")
         lines.append("")
+    if cargo:
+        c = cargo_summary(cargo)
+        lines += ["## The cargo in the hold's axes", "",
+                  "series.csv's `cargo_x_m` and `surface_angle_deg` (a line through the whole surface profile, > 0 rising to "
+                  "starboard), as changes from the motion's start, mean ± SE over the seeds:", "",
+                  "| | over the full-amplitude window, half range | at the end of the run |", "| --- | --- | --- |",
+                  f"| centre of mass across (mm) | {ms(c['com_swing_mm'], 2)} | {ms(c['com_end_mm'], 2)} |",
+                  f"| surface angle (deg) | {ms(c['angle_swing_deg'], 2)} | {ms(c['angle_end_deg'], 2)} |", "",
+                  "Figure: `fig_roll_cargo.png` (each seed against time in roll periods).", ""]
     lines += ["Pictures (seed 1): `roll_port_down.png`, `roll_starboard_down.png` (the hold at the largest roll each way, "
               "with a bar per bin outside each plate as long as the bin's mean pressure over one series interval).", ""]
     with open(os.path.join(out_dir, "roll_bins.md"), "w") as f:
@@ -130,6 +173,27 @@ def figure(out_dir, agg):
     fig.savefig(os.path.join(out_dir, "fig_roll_bins.png"), dpi=110)
 
 
+def cargo_figure(out_dir, cargo):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.2))
+    for k, c in enumerate(cargo):
+        axes[0].plot(c["periods"], c["com_mm"], lw=0.8, label=f"seed {k + 1}")
+        axes[1].plot(c["periods"], c["angle_deg"], lw=0.8)
+    axes[0].set_ylabel("centre of mass across (mm)")
+    axes[1].set_ylabel("surface angle to the hold (deg)")
+    for ax in axes:
+        ax.set_xlabel("time from the motion's start (roll periods)")
+        ax.axhline(0, color="0.7", lw=0.5)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "fig_roll_cargo.png"), dpi=110)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default=os.path.join(ROOT, "runs", "roll_bins"))
@@ -155,10 +219,13 @@ def main():
         src = os.path.join(done[0], "pictures", picture)
         if os.path.exists(src):
             shutil.copy(src, os.path.join(a.out, picture))
-    write_report(a.out, agg, len(done), a.amplitude, a.period, base)
+    cargo = [run_cargo(d) for d in done]
+    write_report(a.out, agg, len(done), a.amplitude, a.period, base, cargo)
     figure(a.out, agg)
+    cargo_figure(a.out, cargo)
     with open(os.path.join(a.out, "roll_bins.json"), "w") as f:
-        json.dump({"amplitude_deg": a.amplitude, "period_s": a.period, "seeds": len(done), "plates": agg}, f, indent=1)
+        json.dump({"amplitude_deg": a.amplitude, "period_s": a.period, "seeds": len(done), "plates": agg,
+                   "cargo": cargo_summary(cargo)}, f, indent=1)
     print(f"{a.out}/roll_bins.md")
 
 
