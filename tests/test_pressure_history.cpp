@@ -119,16 +119,18 @@ frame = "{}"
 centre = ["0 mm", "7.0711 mm"]
 ramp = "1 s"
 duration = "5 s"
-[[motion.roll]]
+)";
+const char* kRoll = R"([[motion.roll]]
 amplitude = "20 deg"
 period = "1 s"
 phase = "30 deg"
 )";
 
-nlohmann::json runDiscInV(const fs::path& dir, const std::string& frame, double stop_at = INFINITY, bool resume = false)
+nlohmann::json runDiscInV(const fs::path& dir, const std::string& frame, double stop_at = INFINITY, bool resume = false,
+                          const char* motion = kRoll)
 {
     const fs::path file = fs::temp_directory_path() / fmt::format("orehold_disc_v_{}_{}.toml", getpid(), frame);
-    std::ofstream(file) << fmt::format(fmt::runtime(kDiscInV), frame);
+    std::ofstream(file) << fmt::format(fmt::runtime(kDiscInV), frame) << motion;
     RunOptions opt;
     opt.out_dir = dir.string();
     opt.quiet = true;
@@ -198,4 +200,25 @@ TEST_CASE("a disc in a V rolling slowly: the plates' force histories as in close
         }
         fs::remove_all(dir);
     }
+}
+
+TEST_CASE("a disc in a V heaving: without a roll the heave is the reference, and the plates answer in opposition")
+{
+    // Heave z = H sin(w t), H = 5 mm, period 1 s: the plates carry W (1 + z''/g) / sqrt2 =
+    // W (1 - (H w^2 / g) sin(w t)) / sqrt2 each, a first harmonic of W H w^2 / (g sqrt2) lagging the
+    // heave by 180 deg (pressed hardest at the trough).
+    const fs::path dir = fs::temp_directory_path() / fmt::format("orehold_disc_v_heave_{}", getpid());
+    fs::remove_all(dir);
+    const nlohmann::json r = runDiscInV(dir, "hold", INFINITY, false, "[[motion.heave]]\namplitude = \"5 mm\"\nperiod = \"1 s\"\n");
+    REQUIRE(r.is_object());
+    CHECK(r["pressure_history"]["reference"] == "heave");
+    CHECK(r["pressure_history"]["reference_amplitude"].get<double>() == doctest::Approx(0.005).epsilon(1e-3));
+    const double weight = r["weight_n_m"].get<double>(), w = 2 * M_PI;
+    for (int k = 0; k < 2; ++k) {
+        const nlohmann::json& p = r["walls"][k]["history"]["plate"];
+        CHECK(p["mean_n_m"].get<double>() == doctest::Approx(weight / std::sqrt(2.0)).epsilon(1e-3));
+        CHECK(p["amplitude_1_n_m"].get<double>() == doctest::Approx(weight * 0.005 * w * w / (9.81 * std::sqrt(2.0))).epsilon(0.01));
+        CHECK(std::abs(std::abs(p["lag_deg"].get<double>()) - 180.0) < 0.5);
+    }
+    fs::remove_all(dir);
 }
