@@ -143,8 +143,9 @@ def write_report(out_dir, agg, seeds, amplitude, period, base, cargo=None):
                   f"| centre of mass across (mm) | {ms(c['com_swing_mm'], 2)} | {ms(c['com_end_mm'], 2)} |",
                   f"| surface angle (deg) | {ms(c['angle_swing_deg'], 2)} | {ms(c['angle_end_deg'], 2)} |", "",
                   "Figure: `fig_roll_cargo.png` (each seed against time in roll periods).", ""]
-    lines += ["Pictures (seed 1): `roll_port_down.png`, `roll_starboard_down.png` (the hold at the largest roll each way, "
-              "with a bar per bin outside each plate as long as the bin's mean pressure over one series interval).", ""]
+    lines += ["Pictures (seed 1): `fig_roll_port_down.png`, `fig_roll_starboard_down.png` (the hold at the largest roll each "
+              "way, with a bar per bin outside each plate as long as the bin's mean pressure over one series interval); "
+              "the bins above as `fig_roll_bins.png`.", ""]
     with open(os.path.join(out_dir, "roll_bins.md"), "w") as f:
         f.write("\n".join(lines))
 
@@ -218,7 +219,7 @@ def main():
     for picture in ("roll_port_down.png", "roll_starboard_down.png"):
         src = os.path.join(done[0], "pictures", picture)
         if os.path.exists(src):
-            shutil.copy(src, os.path.join(a.out, picture))
+            shutil.copy(src, os.path.join(a.out, "fig_" + picture))
     cargo = [run_cargo(d) for d in done]
     write_report(a.out, agg, len(done), a.amplitude, a.period, base, cargo)
     figure(a.out, agg)
