@@ -48,6 +48,7 @@ if [r["bin"] for r in per_run[0]["hopper_port"]] != [0, 1, 2]:
 b0 = per_run[0]["hopper_port"][0]
 near("crest, bin 0 seed 1", b0["crest_pa"], 100.0 * math.cos(math.radians(170)), 1e-9)
 near("centre, bin 0", b0["centre_m"], 0.005, 1e-12)
+near("length, bin 2", per_run[0]["hopper_port"][2]["length_m"], 0.01, 1e-12)
 agg = roll_bins.aggregate(per_run)["hopper_port"]
 a0, a1, a2 = agg
 near("flat bin's crest", per_run[0]["hopper_port"][1]["crest_pa"], 0.0, 0)
@@ -62,6 +63,13 @@ near("crest mean", a0["crest_pa"][0], 0.5 * (100.0 + 120.0) * math.cos(math.radi
 near("rule mean", a2["rule_pa"][0], 32.0, 1e-9)
 near("crest, bin 2", a2["crest_pa"][0], 50.0 * 0.5, 1e-9)
 near("seeds", a2["seeds"], 2, 0)
+# Per seed: crest sums over rule sums, seed 1 (100 cos 170 + 0 + 20) / (-80 + 50 + 30) has a zero
+# rule sum; so a plate of bins 0 and 2 only.
+two = [{"hopper_port": [r for r in run["hopper_port"] if r["bin"] != 1]} for run in per_run]
+ratio = roll_bins.plate_ratios(two)["hopper_port"]
+want = [(100 * math.cos(math.radians(170)) + 20) / (-80 + 30), (120 * math.cos(math.radians(170)) + 30) / (-90 + 34)]
+near("plate ratio", ratio[0], sum(want) / 2, 1e-9)
+near("its SE", ratio[1], abs(want[0] - want[1]) / 2, 1e-9)
 roll_bins.write_report(work, {"hopper_port": agg}, 2, 15, 15.64, os.path.join(sys.argv[1], "scenarios/hold/model_hold.toml"))
 if "| 2 | 25 |" not in open(os.path.join(work, "roll_bins.md")).read():
     fails.append("roll_bins.md lacks bin 2's row at 25 mm")

@@ -53,13 +53,15 @@ def run_bins(run_dir, plates):
             continue
         h, rule = w["history"]["bins"], w["rule"]
         rows = []
+        edge = 0.0  # bins' edges from their centres, each mid-bin (the last bin may be shorter)
         for k, c in enumerate(centres[w["name"]]):
+            length, edge = 2 * (c - edge), 2 * c - edge
             if rule["roll_pa"][k] == 0:
                 continue
             # A bin no particle touched in the window is flat: no swing, no phase (lag None).
             amp, lag = h["amplitude_1_pa"][k], h["lag_deg"][k]
             crest = 0.0 if lag is None else amp * math.cos(math.radians(lag))
-            rows.append({"bin": k, "centre_m": c, "mean_pa": h["mean_pa"][k], "amplitude_1_pa": amp, "lag_deg": lag,
+            rows.append({"bin": k, "centre_m": c, "length_m": length, "mean_pa": h["mean_pa"][k], "amplitude_1_pa": amp, "lag_deg": lag,
                          "crest_pa": crest, "rule_pa": rule["roll_pa"][k]})
         out[w["name"]] = rows
     return out
@@ -110,11 +112,20 @@ def ms(pair, digits=0):
     return f"{m:.{digits}f} ± {se:.{digits}f}" if math.isfinite(se) else f"{m:.{digits}f}"
 
 
+def plate_ratios(per_run):
+    """Per plate: the DEM's change at the crest integrated over the plate's bins below the surface
+    over the rule's P_BD integrated likewise (the forces' ratio), mean and SE over the seeds."""
+    def force(run, plate, key):
+        return sum(r[key] * r["length_m"] for r in run[plate])
+    return {plate: roll_study.mean_se([force(run, plate, "crest_pa") / force(run, plate, "rule_pa") for run in per_run])
+            for plate in per_run[0]}
+
+
 def cargo_summary(cargo):
     return {k: roll_study.mean_se([c[k] for c in cargo]) for k in ("com_swing_mm", "angle_swing_deg", "com_end_mm", "angle_end_deg")}
 
 
-def write_report(out_dir, agg, seeds, amplitude, period, base, cargo=None):
+def write_report(out_dir, agg, seeds, amplitude, period, base, cargo=None, ratios=None):
     lines = [f"# Pressure bin by bin in a rolling hold: {amplitude:g} deg at {period:g} s (full scale)", "",
              f"Written by `tools/roll_bins.py` from {seeds} seeds of `{os.path.relpath(base, ROOT)}` rolling in the hold "
              "frame about the rule's roll axis (tools/roll_study.py's point). Per bin below the cargo's surface, mean ± SE "
@@ -123,6 +134,9 @@ def write_report(out_dir, agg, seeds, amplitude, period, base, cargo=None):
              "to port (amplitude x cos(lag)), and the class rule's inertial pressure P_BD for that roll (IACS CSR Pt 1 "
              "Ch 4 Sec 6 [2], the load case of summary.json's `rule.roll_load_case`, f_b = 1), with their ratio. "
              "Position: along the plate from its first point (scenarios/README.md, plate table of `orehold check`).", ""]
+    if ratios:
+        lines += ["Over each plate's bins below the surface, the DEM's change at the crest over the rule's P_BD (mean ± SE "
+                  "over the seeds): " + ", ".join(f"{p} {ms(r, 2)}" for p, r in ratios.items()) + ".", ""]
     for plate, rows in agg.items():
         lines += [f"## {plate}", "", "| bin | at (mm) | DEM mean (Pa) | DEM amplitude (Pa) | lag (deg) | DEM at crest (Pa) | rule P_BD (Pa) | DEM / rule |",
                   "| --- | --- | --- | --- | --- | --- | --- | --- |"]
@@ -221,12 +235,13 @@ def main():
         if os.path.exists(src):
             shutil.copy(src, os.path.join(a.out, "fig_" + picture))
     cargo = [run_cargo(d) for d in done]
-    write_report(a.out, agg, len(done), a.amplitude, a.period, base, cargo)
+    ratios = plate_ratios(per_run)
+    write_report(a.out, agg, len(done), a.amplitude, a.period, base, cargo, ratios)
     figure(a.out, agg)
     cargo_figure(a.out, cargo)
     with open(os.path.join(a.out, "roll_bins.json"), "w") as f:
         json.dump({"amplitude_deg": a.amplitude, "period_s": a.period, "seeds": len(done), "plates": agg,
-                   "cargo": cargo_summary(cargo)}, f, indent=1)
+                   "plate_ratios": ratios, "cargo": cargo_summary(cargo)}, f, indent=1)
     print(f"{a.out}/roll_bins.md")
 
 
