@@ -87,14 +87,14 @@ TEST_CASE("the cargo in the hold's axes: centre of mass and the surface's angle"
 
 namespace {
 
-// One disc (radius 5 mm) in a 90 deg V of two plates 70.7 mm long, one bin each; the disc's centre
+// One disc (radius 10 mm) in a 90 deg V of two plates 70.7 mm long, one bin each; the disc's centre
 // rests at (0, r sqrt 2), the roll's centre, so the roll's frame forces on it vanish. Frictionless
 // plates: with friction a disc in a V is statically indeterminate (the tangential springs keep
 // whatever the landing left), without it the plates' forces follow from the weight alone.
 const char* kDiscInV = R"(title = "disc in a V"
 seed = 1
 [particles]
-radii = ["5 mm"]
+radii = ["10 mm"]
 fractions = [1.0]
 count = 1
 [contact]
@@ -116,9 +116,9 @@ pictures = true
 frame_every = "0 s"
 [motion]
 frame = "{}"
-centre = ["0 mm", "7.0711 mm"]
+centre = ["0 mm", "14.1421 mm"]
 ramp = "1 s"
-duration = "5 s"
+duration = "4 s"
 )";
 const char* kRoll = R"([[motion.roll]]
 amplitude = "20 deg"
