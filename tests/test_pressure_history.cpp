@@ -14,6 +14,7 @@
 #include "run/pressure_history.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
+#include "run_results.h"
 #include "small_box.h"
 
 using namespace oh;
@@ -120,27 +121,16 @@ centre = ["0 mm", "14.1421 mm"]
 ramp = "1 s"
 duration = "4 s"
 )";
-const char* kRoll = R"([[motion.roll]]
-amplitude = "20 deg"
-period = "1 s"
-phase = "30 deg"
-)";
+const char* kRoll = "[[motion.roll]]\namplitude = \"20 deg\"\nperiod = \"1 s\"\nphase = \"30 deg\"\n";
 
 nlohmann::json runDiscInV(const fs::path& dir, const std::string& frame, double stop_at = INFINITY, bool resume = false,
                           const char* motion = kRoll)
 {
     const fs::path file = fs::temp_directory_path() / fmt::format("orehold_disc_v_{}_{}.toml", getpid(), frame);
     std::ofstream(file) << fmt::format(fmt::runtime(kDiscInV), frame) << motion;
-    RunOptions opt;
-    opt.out_dir = dir.string();
-    opt.quiet = true;
-    opt.stop_at_s = stop_at;
-    opt.threads = 1;  // one particle
-    const ScenarioDef sc = loadScenario(file.string(), {});
-    const int rc = resume ? Runner::resume(sc, opt).run() : Runner(sc, opt).run();
+    const nlohmann::json r = runResults(file.string(), dir, stop_at, resume, 1);  // one particle: one thread
     fs::remove(file);
-    if (rc != 0) return nullptr;
-    return nlohmann::json::parse(slurp(dir / "summary.json"))["results"];
+    return r;
 }
 
 } // namespace

@@ -16,6 +16,7 @@
 #include "run/runner.h"
 #include "run/shift_detector.h"
 #include "scenario/scenario.h"
+#include "run_results.h"
 #include "small_box.h"
 
 using namespace oh;
@@ -179,14 +180,7 @@ fs::path squareScenario(const std::string& motion = kTiltByWalls)
 
 nlohmann::json runSquare(const fs::path& dir, double stop_at, bool resume = false, const std::string& motion = kTiltByWalls)
 {
-    RunOptions opt;
-    opt.out_dir = dir.string();
-    opt.quiet = true;
-    opt.stop_at_s = stop_at;
-    const ScenarioDef sc = loadScenario(squareScenario(motion).string(), {});
-    const int rc = resume ? Runner::resume(sc, opt).run() : Runner(sc, opt).run();
-    if (rc != 0) return nullptr;
-    return nlohmann::json::parse(slurp(dir / "summary.json"))["results"];
+    return runResults(squareScenario(motion).string(), dir, stop_at, resume);
 }
 
 struct Spread {
