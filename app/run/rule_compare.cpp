@@ -156,10 +156,7 @@ std::optional<RuleComparison> compareWithRule(const ScenarioDef& sc, const World
                                           -x.x(), pr.surface_m, x.y());
                 };
                 pr.roll_force_n_m = forceBelowSurface(a, b, pr.surface_m, inertial);
-                for (double s_m : prof.centre_m) {
-                    const Vec2 x = f.of(ws.a + s_m * along);
-                    pr.roll_pa.push_back(x.y() < pr.surface_m ? inertial(x) : 0.0);
-                }
+                for (double s_m : prof.centre_m) pr.roll_pa.push_back(inertial(f.of(ws.a + s_m * along)));
             }
         }
         r.plates.push_back(std::move(pr));
