@@ -105,14 +105,22 @@ void PressureHistory::sample(double t_s)
     start(t_s);  // the next interval
 }
 
-nlohmann::json PressureHistory::wallJson(int w, const HistoryWindow& window) const
+std::vector<nlohmann::json> PressureHistory::wallsJson(const HistoryWindow& window) const
 {
     const std::vector<std::vector<double>> cols = table_.columnValues();
     std::vector<double> mid(cols[0].size());
     for (size_t k = 0; k < mid.size(); ++k) mid[k] = 0.5 * (cols[0][k] + cols[1][k]);
+    std::vector<nlohmann::json> out;
+    for (size_t w = 0; w < first_column_.size(); ++w) out.push_back(wallJson(w, cols, mid, window));
+    return out;
+}
+
+nlohmann::json PressureHistory::wallJson(size_t w, const std::vector<std::vector<double>>& cols,
+                                         const std::vector<double>& mid, const HistoryWindow& window) const
+{
     auto fit = [&](size_t c) { return fitJson(fitHarmonics(mid, cols[c], window.t0_s, window.t1_s, window.period_s), window); };
-    const size_t first = first_column_[size_t(w)];
-    const size_t end = size_t(w) + 1 < first_column_.size() ? first_column_[size_t(w) + 1] : cols.size();
+    const size_t first = first_column_[w];
+    const size_t end = w + 1 < first_column_.size() ? first_column_[w + 1] : cols.size();
     nlohmann::json bins = {{"mean_pa", nlohmann::json::array()}, {"max_pa", nlohmann::json::array()},
                            {"min_pa", nlohmann::json::array()}, {"half_range_pa", nlohmann::json::array()},
                            {"amplitude_1_pa", nlohmann::json::array()}, {"amplitude_2_pa", nlohmann::json::array()},

@@ -63,8 +63,9 @@ public:
 
     /// bins.csv: t_from_s, t_to_s, then per wall its normal force WALL_n_m and WALL_BIN_pa per bin.
     const CsvTable& table() const { return table_; }
-    /// The `history` block of wall w over the window (samples at the intervals' middles).
-    nlohmann::json wallJson(int w, const HistoryWindow& window) const;
+    /// Each wall's `history` block over the window (samples at the intervals' middles), in the
+    /// World's order.
+    std::vector<nlohmann::json> wallsJson(const HistoryWindow& window) const;
     /// results.pressure_history: the window, the reference and what the numbers are.
     static nlohmann::json basisJson(const HistoryWindow& window);
 
@@ -73,6 +74,10 @@ public:
     void load(std::istream& in, const std::string& source, size_t bytes_left);
 
 private:
+    /// Wall w's block from the table's columns and the intervals' middles.
+    nlohmann::json wallJson(size_t w, const std::vector<std::vector<double>>& cols, const std::vector<double>& mid,
+                            const HistoryWindow& window) const;
+
     WallSensors sensors_;
     CsvTable table_;
     std::vector<WallProfile> last_;

@@ -77,7 +77,8 @@ void Runner::historyResults(nlohmann::json& walls, nlohmann::json& results) cons
 {
     if (!history_) return;
     const HistoryWindow window = historyWindow();
-    for (size_t k = 0; k < walls.size(); ++k) walls[k]["history"] = history_->wallJson(int(k), window);
+    const std::vector<nlohmann::json> history = history_->wallsJson(window);
+    for (size_t k = 0; k < walls.size(); ++k) walls[k]["history"] = history[k];
     results["pressure_history"] = PressureHistory::basisJson(window);
     writeFileAtomically(inDir(opt_.out_dir, "bins.csv"), history_->table().str());
 }
