@@ -23,14 +23,29 @@ SurfaceFit sideFit(const SurfaceProfile& s, size_t from, size_t to)
     return fitLine(pts);
 }
 
+/// The first and last bins holding particles ({n, n} when none does).
+std::pair<size_t, size_t> occupiedBins(const SurfaceProfile& s)
+{
+    size_t first = 0, last = s.top_m.size();
+    while (first < last && !std::isfinite(s.top_m[first])) ++first;
+    while (last > first && !std::isfinite(s.top_m[last - 1])) --last;
+    return first < last ? std::pair(first, last - 1) : std::pair(s.top_m.size(), s.top_m.size());
+}
+
 } // namespace
 
-SurfaceProfile surfaceProfile(const Particles& p, double x0_m, double x1_m, double bin_m)
+SurfaceProfile surfaceProfile(const std::vector<Vec2>& pos, const std::vector<double>& radius, double x0_m, double x1_m,
+                              double bin_m)
 {
     SurfaceProfile s;
     s.x0_m = x0_m, s.bin_m = bin_m;
-    s.top_m = columnTops(p, x0_m, bin_m, std::max(1, int(std::ceil((x1_m - x0_m) / bin_m))));
+    s.top_m = columnTops(pos, radius, x0_m, bin_m, std::max(1, int(std::ceil((x1_m - x0_m) / bin_m))));
     return s;
+}
+
+SurfaceProfile surfaceProfile(const Particles& p, double x0_m, double x1_m, double bin_m)
+{
+    return surfaceProfile(p.pos, p.radius, x0_m, x1_m, bin_m);
 }
 
 CargoShape cargoShape(const Particles& p, const SurfaceProfile& s)
@@ -43,9 +58,7 @@ CargoShape cargoShape(const Particles& p, const SurfaceProfile& s)
     const auto peak = std::max_element(s.top_m.begin(), s.top_m.end());
     if (peak == s.top_m.end() || !std::isfinite(*peak)) return c;
     const size_t k = size_t(peak - s.top_m.begin());
-    size_t first = 0, last = s.top_m.size() - 1;
-    while (!std::isfinite(s.top_m[first])) ++first;
-    while (!std::isfinite(s.top_m[last])) --last;
+    const auto [first, last] = occupiedBins(s);
     c.peak_x_m = binCentre(s, k), c.peak_top_m = *peak;
     const SurfaceFit left = sideFit(s, first, k), right = sideFit(s, k, last);
     // Fewer than 3 bins do not make a side (fitLine calls that a run-out heap, 0 deg): NaN.
@@ -63,14 +76,10 @@ CargoInHold cargoInHold(const std::vector<Vec2>& pos, const std::vector<double>&
     Vec2 moment = Vec2::Zero();
     for (size_t i = 0; i < pos.size(); ++i) total += mass[i], moment += mass[i] * pos[i];
     if (total > 0) c.com_x_m = moment.x() / total, c.com_y_m = moment.y() / total;
-    SurfaceProfile s;
-    s.x0_m = x0_m, s.bin_m = bin_m;
-    s.top_m = columnTops(pos, radius, x0_m, bin_m, std::max(1, int(std::ceil((x1_m - x0_m) / bin_m))));
-    size_t first = 0, last = s.top_m.size();
-    while (first < last && !std::isfinite(s.top_m[first])) ++first;
-    while (last > first && !std::isfinite(s.top_m[last - 1])) --last;
-    if (last - first < 3) return c;
-    const SurfaceFit fit = sideFit(s, first, last - 1);
+    const SurfaceProfile s = surfaceProfile(pos, radius, x0_m, x1_m, bin_m);
+    const auto [first, last] = occupiedBins(s);
+    if (first == s.top_m.size() || last - first < 2) return c;
+    const SurfaceFit fit = sideFit(s, first, last);
     if (fit.columns >= 3) c.surface_angle_deg = -fit.angle_deg;
     return c;
 }

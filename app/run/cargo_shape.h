@@ -33,7 +33,11 @@ struct CargoShape {
     double bin_m = NAN;
 };
 
-/// Bins of width bin_m (the last one narrower) from x0 to x1.
+/// Bins of width bin_m (the last one narrower) from x0 to x1, for particles at `pos` (in whatever
+/// frame the caller holds them).
+SurfaceProfile surfaceProfile(const std::vector<Vec2>& pos, const std::vector<double>& radius, double x0_m, double x1_m,
+                              double bin_m);
+/// The same for the particles where they are.
 SurfaceProfile surfaceProfile(const Particles& p, double x0_m, double x1_m, double bin_m);
 
 CargoShape cargoShape(const Particles& p, const SurfaceProfile& profile);

@@ -27,6 +27,10 @@ HarmonicFit fitHarmonics(const std::vector<double>& t, const std::vector<double>
         fit.mean = sum / double(yy.size());
         return fit;
     }
+    if (fit.max == fit.min) {  // a constant (an empty bin): no harmonic, no phase
+        fit.mean = fit.max, fit.amplitude_1 = fit.amplitude_2 = 0;
+        return fit;
+    }
     const double w = 2 * M_PI / period_s;
     Eigen::MatrixXd a(tt.size(), 6);
     Eigen::VectorXd b(tt.size());
@@ -34,10 +38,6 @@ HarmonicFit fitHarmonics(const std::vector<double>& t, const std::vector<double>
         a.row(Eigen::Index(k)) << 1.0, tt[k], std::sin(w * tt[k]), std::cos(w * tt[k]), std::sin(2 * w * tt[k]),
             std::cos(2 * w * tt[k]);
         b(Eigen::Index(k)) = yy[k];
-    }
-    if (fit.max == fit.min) {  // a constant (an empty bin): no harmonic, no phase
-        fit.mean = fit.max, fit.amplitude_1 = fit.amplitude_2 = 0;
-        return fit;
     }
     const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
     // c_k sin(k w t - phi) = c_k cos(phi) sin(k w t) - c_k sin(phi) cos(k w t)
@@ -166,14 +166,15 @@ void PressureHistory::save(std::ostream& out) const
 void PressureHistory::load(std::istream& in, const std::string& source, size_t bytes_left)
 {
     sensors_.load(in, source);
+    const auto truncated = [&] { return InputError(fmt::format("{}: truncated pressure history", source)); };
     auto get = [&](auto& v) {
-        if (!in.read(reinterpret_cast<char*>(&v), sizeof v)) throw InputError(fmt::format("{}: truncated pressure history", source));
+        if (!in.read(reinterpret_cast<char*>(&v), sizeof v)) throw truncated();
     };
     uint64_t rows = 0, bytes = 0;
     get(rows), get(bytes);
-    if (bytes > bytes_left) throw InputError(fmt::format("{}: truncated pressure history", source));
+    if (bytes > bytes_left) throw truncated();
     std::string body(bytes, '\0');
-    if (!in.read(body.data(), std::streamsize(bytes))) throw InputError(fmt::format("{}: truncated pressure history", source));
+    if (!in.read(body.data(), std::streamsize(bytes))) throw truncated();
     table_.restoreRows(std::move(body), rows);
     uint8_t started = 0;
     get(started), get(from_s_);

@@ -8,7 +8,6 @@
 
 #include "atomic_file.h"
 #include "run/runner.h"
-#include "packing.h"
 #include "snapshot.h"
 
 namespace oh {
@@ -21,8 +20,7 @@ CargoInHold Runner::cargoInHoldNow() const
     for (size_t i = 0; i < p.size(); ++i) pos[i] = pose.toReference(p.pos[i]);
     double x0 = INFINITY, x1 = -INFINITY;  // the walls where they stand upright
     for (const WallDef& w : world_->walls()) x0 = std::min({x0, w.p0.x(), w.p1.x()}), x1 = std::max({x1, w.p0.x(), w.p1.x()});
-    const double bin = sc_.output.surface_bin_m > 0 ? sc_.output.surface_bin_m : 4.0 * largestRadius(sc_.sizes);
-    return cargoInHold(pos, p.radius, p.mass, x0, x1, bin);
+    return cargoInHold(pos, p.radius, p.mass, x0, x1, surfaceBinM());
 }
 
 HistoryWindow Runner::historyWindow() const

@@ -61,11 +61,15 @@ std::pair<double, double> containerExtent(const World& w)
 
 } // namespace
 
+double Runner::surfaceBinM() const
+{
+    return sc_.output.surface_bin_m > 0 ? sc_.output.surface_bin_m : 4.0 * largestRadius(sc_.sizes);
+}
+
 CargoShape Runner::cargoNow(SurfaceProfile& profile) const
 {
     const auto [x0, x1] = containerExtent(*world_);
-    const double bin = sc_.output.surface_bin_m > 0 ? sc_.output.surface_bin_m : 4.0 * largestRadius(sc_.sizes);
-    profile = surfaceProfile(world_->particles(), x0, x1, bin);
+    profile = surfaceProfile(world_->particles(), x0, x1, surfaceBinM());
     return cargoShape(world_->particles(), profile);
 }
 

@@ -85,6 +85,8 @@ private:
     void applyTrims();
     /// The cargo now, and its surface profile across the container's extent.
     CargoShape cargoNow(SurfaceProfile& profile) const;
+    /// The surface profile's bin: output.surface_bin, or two largest diameters.
+    double surfaceBinM() const;
     void applyGravityTilt();
     /// Tilt by walls: a disc the paper's cap locks turns with the walls (World::setLockedSpin),
     /// as it does at rest in a tilt by gravity, where the container does not turn.
