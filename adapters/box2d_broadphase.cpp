@@ -1,5 +1,6 @@
 #include "box2d_broadphase.h"
 
+#include <algorithm>
 #include <box2d/b2_common.h>
 #include <box2d/b2_dynamic_tree.h>
 
@@ -16,6 +17,31 @@ b2AABB toBox2d(double scale, const Vec2& lo, const Vec2& hi)
     box.lowerBound.Set(static_cast<float>(lo.x() * scale), static_cast<float>(lo.y() * scale));
     box.upperBound.Set(static_cast<float>(hi.x() * scale), static_cast<float>(hi.y() * scale));
     return box;
+}
+
+/// b2DynamicTree::MoveProxy's decision in 2.4.1, in its own float operations, so that the two
+/// never disagree: the tight box must lie in the tree's fat box, and the fat box must not have
+/// grown beyond the new one by more than 4 margins (a body that moved fast and stopped).
+inline bool leavesFat(const b2AABB& tree, double scale, const Vec2& lo, const Vec2& hi, const Vec2& displacement)
+{
+    const b2AABB aabb = toBox2d(scale, lo, hi);
+    const b2Vec2 r(b2_aabbExtension, b2_aabbExtension);
+    b2AABB fat;
+    fat.lowerBound = aabb.lowerBound - r;
+    fat.upperBound = aabb.upperBound + r;
+    const b2Vec2 d = b2_aabbMultiplier * b2Vec2(static_cast<float>(displacement.x() * scale),
+                                                static_cast<float>(displacement.y() * scale));
+    // Box2D adds d to the lower bound where d < 0, else to the upper; adding zero to the other is
+    // exact, and leaves no branch to mispredict on the jitter of a settled packing.
+    fat.lowerBound.x += std::min(d.x, 0.0f);
+    fat.upperBound.x += std::max(d.x, 0.0f);
+    fat.lowerBound.y += std::min(d.y, 0.0f);
+    fat.upperBound.y += std::max(d.y, 0.0f);
+    if (!tree.Contains(aabb)) return true;
+    b2AABB huge;
+    huge.lowerBound = fat.lowerBound - 4.0f * r;
+    huge.upperBound = fat.upperBound + 4.0f * r;
+    return !huge.Contains(tree);
 }
 
 } // namespace
@@ -50,24 +76,19 @@ bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2
 
 bool Box2dBroadphase::leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const
 {
-    // b2DynamicTree::MoveProxy's decision in 2.4.1, in its own float operations, so that the two
-    // never disagree: the tight box must lie in the tree's fat box, and the fat box must not have
-    // grown beyond the new one by more than 4 margins (a body that moved fast and stopped).
-    const b2AABB aabb = toBox2d(scale_, lo, hi);
-    const b2Vec2 r(b2_aabbExtension, b2_aabbExtension);
-    b2AABB fat;
-    fat.lowerBound = aabb.lowerBound - r;
-    fat.upperBound = aabb.upperBound + r;
-    const b2Vec2 d = b2_aabbMultiplier * b2Vec2(static_cast<float>(displacement.x() * scale_),
-                                                static_cast<float>(displacement.y() * scale_));
-    (d.x < 0.0f ? fat.lowerBound.x : fat.upperBound.x) += d.x;
-    (d.y < 0.0f ? fat.lowerBound.y : fat.upperBound.y) += d.y;
-    const b2AABB& tree = tree_->GetFatAABB(proxy);
-    if (!tree.Contains(aabb)) return true;
-    b2AABB huge;
-    huge.lowerBound = fat.lowerBound - 4.0f * r;
-    huge.upperBound = fat.upperBound + 4.0f * r;
-    return !huge.Contains(tree);
+    return leavesFat(tree_->GetFatAABB(proxy), scale_, lo, hi, displacement);
+}
+
+bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy, const Vec2* pos, const double* radius,
+                                     const Vec2* vel, double dt, uint8_t* moved) const
+{
+    bool any = false;
+    for (size_t i = begin; i < end; ++i) {
+        const Vec2 r(radius[i], radius[i]);
+        moved[i] = leavesFat(tree_->GetFatAABB(proxy[i]), scale_, pos[i] - r, pos[i] + r, dt * vel[i]);
+        any |= moved[i] != 0;
+    }
+    return any;
 }
 
 void Box2dBroadphase::queryOverlaps(int proxy, OverlapFn fn, void* context) const

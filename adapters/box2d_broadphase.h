@@ -45,6 +45,12 @@ public:
     /// Whether move() with these arguments would reinsert the body: Box2D's own test, read only,
     /// so that every body can be tested on all threads and only those that left are moved.
     bool leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const;
+    /// leaves() for the particles [begin, end) of arrays indexed by particle, each boxed by its
+    /// circle (centre pos[i], radius[i]; a polygon's bounding circle) and moving dt vel[i]:
+    /// moved[i] = 1 when it would be reinserted. One call per range, so that the test inlines
+    /// into the loop. Returns whether any would.
+    bool leavingCircles(size_t begin, size_t end, const int* proxy, const Vec2* pos, const double* radius,
+                      const Vec2* vel, double dt, uint8_t* moved) const;
     void remove(int proxy);
     /// Points a proxy at another body (the particles were renumbered); the tree is unchanged.
     void setBody(int proxy, BodyRef body) { body_[size_t(proxy)] = body; }

@@ -24,6 +24,7 @@ struct Contact {
     bool touching = false;
     bool sliding = false;
     uint8_t axis = 0;             ///< polygon pairs: the last separating face (collidePolygons), 0 none
+    uint16_t zero = 0;            ///< where padding would be, held at 0: checkpoints write contacts as bytes
     double theta_r = 0; ///< rolling spring rotation (epsd), rad
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
@@ -31,6 +32,7 @@ struct Contact {
     Vec2 normal = Vec2::Zero(); ///< from i (the wall) towards j (the particle)
     Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
 };
+static_assert(sizeof(Contact) == 112, "Contact has padding");
 
 class ContactList {
 public:

@@ -2,6 +2,7 @@
 // Convex polygonal particles: their shapes (3 to 8 vertices, Box2D's b2_maxPolygonVertices),
 // exact mass properties, and seeded generators. Vertices are in the body frame, counter-clockwise,
 // about the centroid, in metres.
+#include <cstdint>
 #include <vector>
 
 #include "random.h"
@@ -11,11 +12,19 @@ namespace oh {
 
 constexpr int kMaxPolygonVertices = 8;
 
+/// Every byte set (checkpoints write shapes as bytes, which then depend on the state alone):
+/// no padding, and the unused vertices are zero.
 struct PolygonShape {
-    int count = 0;
-    Vec2 v[kMaxPolygonVertices];
+    int32_t count = 0;
+    int32_t zero = 0;           ///< where padding would be, held at 0
     double bounding_radius = 0; ///< largest vertex distance from the centroid, m
+    Vec2 v[kMaxPolygonVertices];
+    PolygonShape()
+    {
+        for (Vec2& x : v) x.setZero();
+    }
 };
+static_assert(sizeof(PolygonShape) == 16 + sizeof(Vec2) * kMaxPolygonVertices, "PolygonShape has padding");
 
 struct PolygonMass {
     double area = 0;     ///< m^2

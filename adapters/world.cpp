@@ -297,13 +297,13 @@ void World::findPairs()
     for (uint8_t m : wall_moved_) any |= m != 0;
     // Which particles left their fat boxes: a read-only test on all threads. Then the tree takes
     // them one at a time in index order, as when every particle went through move().
-    const int64_t n = int64_t(p_.size());
+    const size_t n = p_.size();
     int left = 0;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel()) reduction(| : left)
-    for (int64_t i = 0; i < n; ++i) {
-        const Vec2 r(p_.radius[i], p_.radius[i]);
-        particle_moved_[i] = broadphase_.leaves(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
-        left |= particle_moved_[i];
+#pragma omp parallel num_threads(threads_) if (parallel()) reduction(| : left)
+    {
+        const size_t t = size_t(omp_get_thread_num()), threads = size_t(omp_get_num_threads());
+        left |= broadphase_.leavingCircles(n * t / threads, n * (t + 1) / threads, particle_proxy_.data(), p_.pos.data(),
+                                         p_.radius.data(), p_.vel.data(), dt_, particle_moved_.data());
     }
     if (left)
         for (size_t i = 0; i < p_.size(); ++i) {
@@ -340,13 +340,21 @@ void World::rotationCap()
     if (!isParticleCap(law_.rolling)) return;
     const int64_t n = int64_t(p_.size());
     if (energy_on_) cap_torque_.resize(p_.size());
+    // The arrays by local pointer: a store to `locked` (a byte) may alias anything, and would
+    // make the compiler reload every array's address from the World at each particle.
+    const RollingModel model = law_.rolling;
+    const int32_t* shape = p_.shape.data();
+    const double* m_lim = p_.m_lim.data();
+    double* torque = p_.torque.data();
+    uint8_t* locked = p_.locked.data();
+    double* cap_torque = energy_on_ ? cap_torque_.data() : nullptr;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
     for (int64_t i = 0; i < n; ++i) {
-        if (!p_.isDisc(size_t(i))) continue;  // the cap stands in for angularity; polygons have their own
-        if (energy_on_) cap_torque_[size_t(i)] = p_.torque[i];
-        const RotationCapResult r = applyRotationCap(law_.rolling, p_.torque[i], p_.m_lim[i]);
-        p_.torque[i] = r.torque;
-        p_.locked[i] = r.locked;
+        if (shape[i] >= 0) continue;  // not a disc: the cap stands in for angularity; polygons have their own
+        if (cap_torque) cap_torque[i] = torque[i];
+        const RotationCapResult r = applyRotationCap(model, torque[i], m_lim[i]);
+        torque[i] = r.torque;
+        locked[i] = r.locked;
     }
 }
 

@@ -188,12 +188,17 @@ private:
     /// Records an overlap beyond the limit, for the report after the pass.
     void blowUp(BlowUp& out, const Contact& c, int first, int second, double overlap, double r_min) const;
     /// energy (null: not kept): each point's energy terms.
+    template <bool kHertz>
     void evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const;
     /// The points' forces summed per contact into results_, with the contact's rolling resistance;
     /// with energy (the points' terms), the contact's into contact_energy_.
+    /// The energy terms and the gather (more than one thread) are compile-time choices: the
+    /// one-thread loop without them is the benchmark's and the common run's.
+    template <bool kEnergy, bool kGather>
     void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy);
-    /// Ai et al.'s per-contact rolling models for a disc j and a disc i (or a wall, i < 0):
-    /// the torque on the first body; e (may be null) gets the rolling energy terms.
+    /// Ai et al.'s per-contact rolling models (constant torque, EPSD; the caller checks the law
+    /// has one) for a disc j and a disc i (or a wall, i < 0): the torque on the first body; e
+    /// (may be null) gets the rolling energy terms.
     double rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const;
     /// Ai et al.'s spring, dashpot and cap for contact c of disc j and disc i (or a wall, i < 0)
     /// under a normal force f_n.

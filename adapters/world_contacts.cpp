@@ -30,8 +30,6 @@ inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, 
     row.first = first;
     row.second = second;
     row.feature = feature;
-    row.k = uint8_t(k);
-    row.count = uint8_t(count);
     row.pair = c.pair;
     row.normal = normal;
     row.point = point;
@@ -50,6 +48,9 @@ inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, 
     row.xi = 0.0;
     for (int q = 0; q < c.points; ++q)
         if (c.feature[q] == feature) row.xi = c.xi[q];
+    // The bytes last: a byte store may alias anything, and the reads above would be redone.
+    row.k = uint8_t(k);
+    row.count = uint8_t(count);
 }
 
 } // namespace
@@ -62,11 +63,9 @@ void World::contactForces()
         results_.resize(n);
         if (incidence_dirty_) buildIncidence();
     } else {
-        for (size_t i = 0; i < p_.size(); ++i) {
-            p_.force[i] = p_.mass[i] * gravity_;
-            p_.torque[i] = 0.0;
-            p_.contact_count[i] = 0;
-        }
+        for (size_t i = 0; i < p_.size(); ++i) p_.force[i] = p_.mass[i] * gravity_;
+        std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
+        std::fill(p_.contact_count.begin(), p_.contact_count.end(), uint16_t(0));
     }
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds.
@@ -93,8 +92,14 @@ void World::contactForces()
             block_energy_[size_t(omp_get_thread_num())].resize(2 * kBlock);
             energy = block_energy_[size_t(omp_get_thread_num())].data();
         }
-        evaluateContactPoints(points.data(), count, energy);
-        sumContactPoints(points.data(), count, energy);
+        if (law_.normal == NormalModel::hertz) evaluateContactPoints<true>(points.data(), count, energy);
+        else evaluateContactPoints<false>(points.data(), count, energy);
+        if (energy)
+            gather ? sumContactPoints<true, true>(points.data(), count, energy)
+                   : sumContactPoints<true, false>(points.data(), count, energy);
+        else
+            gather ? sumContactPoints<false, true>(points.data(), count, nullptr)
+                   : sumContactPoints<false, false>(points.data(), count, nullptr);
     }
     for (const BlowUp& e : blow_ups_)
         if (e.hit) overlapBlowUp(e.particle, e.overlap, e.radius, e.other, e.wall);
@@ -106,10 +111,11 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
     // Pairs, then particle-wall contacts; a disc pair (the common case) stays in the loop.
     const size_t n_pair = contacts_.particle.size();
     const bool hertz = law_.normal == NormalModel::hertz;  // spheres only: never with polygons
+    const bool discs = p_.shapes.empty();
     size_t count = 0;
     for (size_t u = begin; u < std::min(end, n_pair); ++u) {
         Contact& c = contacts_.particle[u];
-        if (!p_.isDisc(c.i) || !p_.isDisc(c.j)) {
+        if (!discs && (!p_.isDisc(c.i) || !p_.isDisc(c.j))) {
             count += size_t(emitManifoldPoints(u, rows + count, blow_up));
         } else {
             ContactPoint g;
@@ -125,7 +131,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
     }
     for (size_t u = std::max(begin, n_pair); u < end; ++u) {
         Contact& c = contacts_.wall[u - n_pair];
-        if (!p_.isDisc(c.i)) {
+        if (!discs && !p_.isDisc(c.i)) {
             count += size_t(emitManifoldPoints(u, rows + count, blow_up));
         } else {
             const WallState& w = wall_state_[c.j];
@@ -169,17 +175,17 @@ void World::blowUp(BlowUp& out, const Contact& c, int first, int second, double 
     out = BlowUp{true, first >= 0 ? first : second, overlap, r_min, first >= 0 ? second : -1, first >= 0 ? -1 : c.j};
 }
 
+template <bool kHertz>
 void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const
 {
     // The pair's constants by the row's entry in the pair table: [particle pair, wall pair].
     const PairLaw* const table[2] = {law_.pairs.pp.data(), law_.pairs.pw.data()};
-    const bool hertz = law_.normal == NormalModel::hertz;
     for (size_t q = 0; q < count; ++q) {
         ContactPointRow& r = rows[q];
         const PairLaw& pl = table[r.first < 0][r.pair];
         const double k_n = (r.count > 1 ? 0.5 : 1.0) * pl.k_n;
         // Hertz: per metre of contact radius (hertz.h); spheres make one-point contacts only.
-        const PointParams p = hertz ? PointParams{kHertzNormal * pl.e_star, r.c_n, law_.friction,
+        const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, r.c_n, law_.friction,
                                                   {kMindlin * pl.g_star, r.c_t, pl.mu, law_.reset}, true}
                                     : PointParams{k_n, r.c_n, law_.friction, {pl.kappa * k_n, r.c_t, pl.mu, law_.reset}};
         const double xi_old = r.xi;
@@ -197,8 +203,11 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
     }
 }
 
+template <bool kEnergy, bool kGather>
 void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy)
 {
+    // Ai et al.'s per-contact models; the paper's cap acts per particle (World::rotationCap).
+    const bool rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
     Vec2 centre = Vec2::Zero();
     ContactResult out;
     ContactEnergy contact_energy;
@@ -215,7 +224,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             centre = Vec2::Zero();
             contact_energy = ContactEnergy{};
         }
-        if (energy) {
+        if constexpr (kEnergy) {
             if (!c.touching) {
                 // A contact's first step: the integrator applies each force half a step before
                 // and half a step after its evaluation, so the dashpots of the first work over
@@ -245,16 +254,16 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
         c.point = r.count > 1 && c.f_n > 0 ? Vec2(centre / c.f_n) : r.point;
         c.touching = true;
         out.touching = 1;
-        if (p_.isDisc(j) && (wall || p_.isDisc(i))) {
+        if (rolling && p_.isDisc(j) && (wall || p_.isDisc(i))) {
             const double wall_omega = wall ? wall_state_[c.j].omega : 0.0;
-            const double m_first = rollingResistance(c, i, j, wall_omega, energy ? &contact_energy : nullptr);
+            const double m_first = rollingResistance(c, i, j, wall_omega, kEnergy ? &contact_energy : nullptr);
             out.torque_second -= m_first;
             out.torque_first += m_first;
             // The wall turns against the torque the contact puts on it.
-            if (energy && wall) contact_energy.wall_work -= m_first * wall_omega * dt_;
+            if (kEnergy && wall) contact_energy.wall_work -= m_first * wall_omega * dt_;
         }
-        if (energy) contact_energy_[size_t(r.contact)] = contact_energy;
-        if (threads_ > 1) {
+        if constexpr (kEnergy) contact_energy_[size_t(r.contact)] = contact_energy;
+        if constexpr (kGather) {
             results_[size_t(r.contact)] = out;
             continue;
         }
@@ -272,7 +281,6 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
 
 double World::rollingResistance(Contact& c, int i, int j, double wall_omega, ContactEnergy* e) const
 {
-    if (law_.rolling != RollingModel::constant_torque && law_.rolling != RollingModel::epsd) return 0.0;
     // Hertz's dashpot may pull at the end of an impact: no rolling resistance under tension.
     const RollingContactParams rp = rollingParams(c, i, j, std::max(c.f_n, 0.0));
     // rollingContactTorque gives the torque on the first body for omega_first - omega_second.

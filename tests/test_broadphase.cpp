@@ -9,7 +9,7 @@
 
 using namespace oh;
 
-TEST_CASE("leaves() gives MoveProxy's decision: still inside, left, and a fat box grown too large")
+TEST_CASE("leaves() and leavingCircles() give MoveProxy's decision: still inside, left, and a fat box grown too large")
 {
     const double skin = 1e-3, r = 3e-3;
     Box2dBroadphase bp(skin);
@@ -27,6 +27,10 @@ TEST_CASE("leaves() gives MoveProxy's decision: still inside, left, and a fat bo
             c += d;
             const Vec2 lo = c - Vec2(r, r), hi = c + Vec2(r, r);
             const bool predicted = bp.leaves(proxy, lo, hi, d);
+            // The range form World::findPairs calls, on this one body (displacement 1 s x d).
+            uint8_t in_range = 2;
+            const bool any = bp.leavingCircles(0, 1, &proxy, &c, &r, &d, 1.0, &in_range);
+            if (in_range != predicted || any != predicted) FAIL_CHECK("body ", body, " move ", k, ": leavingCircles differs");
             const bool moved = bp.move(proxy, lo, hi, d);
             agree += predicted == moved;
             (moved ? reinserted : kept) += 1;

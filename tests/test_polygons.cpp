@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "packing.h"
 #include "scenes.h"
@@ -49,6 +50,16 @@ TEST_CASE("polygon mass properties are exact")
     const PolygonShape irr = irregularPolygon(rng, 7, 4e-3, 1.5, 0.3);
     CHECK(irr.count >= 3);
     CHECK(polygonMass(std::vector<Vec2>(irr.v, irr.v + irr.count)).area == doctest::Approx(M_PI * 16e-6).epsilon(1e-12).scale(0));
+}
+
+TEST_CASE("a shape's bytes are its state: the vertices it does not use are zero (checkpoints write shapes as bytes)")
+{
+    const PolygonShape pentagon = regularPolygon(5, 3e-3, 0.3);
+    REQUIRE(pentagon.count == 5);
+    const PolygonShape zeros;
+    CHECK(std::memcmp(&pentagon.v[5], &zeros.v[5], 3 * sizeof(Vec2)) == 0);
+    CHECK(pentagon.zero == 0);
+    for (int k = 0; k < kMaxPolygonVertices; ++k) CHECK(zeros.v[k] == Vec2::Zero());
 }
 
 TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, sinks by m g / K_n, no rotation drift")

@@ -34,9 +34,10 @@ struct RotationCapResult {
 inline RotationCapResult applyRotationCap(RollingModel model, double torque, double m_lim)
 {
     if (!isParticleCap(model)) return {torque, false};
-    if (std::abs(torque) <= m_lim) return {0.0, true};
-    if (model == RollingModel::paper_literal) return {torque, false};
-    return {torque - std::copysign(m_lim, torque), false};
+    // Selects, not branches: whether a particle is held flips at random across a packing.
+    const bool held = std::abs(torque) <= m_lim;
+    const double above = model == RollingModel::paper_literal ? torque : torque - std::copysign(m_lim, torque);
+    return {held ? 0.0 : above, held};
 }
 
 struct RollingContactParams {
