@@ -77,32 +77,13 @@ bool separates(const ConvexOutline& a, const ConvexOutline& b, int k)
     return true;
 }
 
-} // namespace
-
-ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis)
+/// ref's face `face` as the reference, inc's edge `edge` clipped to the face's sides; the points
+/// behind the face. flip: ref is body b (the normal still points from a to b).
+ManifoldContact clipIncident(const ConvexOutline& ref, const ConvexOutline& inc, int face, int edge, bool flip)
 {
     ManifoldContact out;
-    if (axis && *axis > 0) {
-        const int k = *axis - 1;
-        if (k < kMaxPolygonVertices ? separates(a, b, k) : separates(b, a, k - kMaxPolygonVertices)) return out;
-    }
-    int face_a = 0, face_b = 0;
-    const double sep_a = maxSeparation(a, b, face_a);
-    if (axis) *axis = sep_a > 0.0 ? uint8_t(1 + face_a) : 0;
-    if (sep_a > 0.0) return out;
-    const double sep_b = maxSeparation(b, a, face_b);
-    if (axis && sep_b > 0.0) *axis = uint8_t(1 + kMaxPolygonVertices + face_b);
-    if (sep_b > 0.0) return out;
-    const bool flip = sep_b > sep_a + tol_m;
-    const ConvexOutline& ref = flip ? b : a;
-    const ConvexOutline& inc = flip ? a : b;
-    const int face = flip ? face_b : face_a;
-    // The incident edge: the one whose normal is most against the reference face's.
-    int i1 = 0;
-    for (int i = 1; i < inc.count; ++i)
-        if (ref.n[face].dot(inc.n[i]) < ref.n[face].dot(inc.n[i1])) i1 = i;
-    const int i2 = i1 + 1 < inc.count ? i1 + 1 : 0;
-    const ClipVertex incident[2] = {{inc.v[i1], featureKey(face, i1, kFace, kVertex)},
+    const int i2 = edge + 1 < inc.count ? edge + 1 : 0;
+    const ClipVertex incident[2] = {{inc.v[edge], featureKey(face, edge, kFace, kVertex)},
                                     {inc.v[i2], featureKey(face, i2, kFace, kVertex)}};
     const int iv1 = face, iv2 = face + 1 < ref.count ? face + 1 : 0;
     const Vec2 v11 = ref.v[iv1], v12 = ref.v[iv2];
@@ -119,6 +100,46 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
         out.point[out.count] = c.v - 0.5 * sep * normal;  // the middle of the overlap
         out.feature[out.count] = flip ? swapped(c.key) : c.key;
         ++out.count;
+    }
+    return out;
+}
+
+} // namespace
+
+ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis)
+{
+    if (axis && *axis > 0) {
+        const int k = *axis - 1;
+        if (k < kMaxPolygonVertices ? separates(a, b, k) : separates(b, a, k - kMaxPolygonVertices)) return {};
+    }
+    int face_a = 0, face_b = 0;
+    const double sep_a = maxSeparation(a, b, face_a);
+    if (axis) *axis = sep_a > 0.0 ? uint8_t(1 + face_a) : 0;
+    if (sep_a > 0.0) return {};
+    const double sep_b = maxSeparation(b, a, face_b);
+    if (axis && sep_b > 0.0) *axis = uint8_t(1 + kMaxPolygonVertices + face_b);
+    if (sep_b > 0.0) return {};
+    // Box2D's incident edge is the one whose normal is most against the reference face's. Of
+    // two nearly collinear edges it can take the short one beside the face, which clips to
+    // nothing while the bodies overlap (irregular hulls: they sank into each other unresisted).
+    // Then its neighbours are tried, nearer to antiparallel first, then the other body's face
+    // as the reference (the two are near a tie there).
+    const bool flip = sep_b > sep_a + tol_m;
+    ManifoldContact out;
+    for (const bool f : {flip, !flip}) {
+        const ConvexOutline& ref = f ? b : a;
+        const ConvexOutline& inc = f ? a : b;
+        const int face = f ? face_b : face_a;
+        const auto against = [&](int i) { return ref.n[face].dot(inc.n[i]); };
+        int i1 = 0;
+        for (int i = 1; i < inc.count; ++i)
+            if (against(i) < against(i1)) i1 = i;
+        const int prev = i1 > 0 ? i1 - 1 : inc.count - 1, next = i1 + 1 < inc.count ? i1 + 1 : 0;
+        const bool prev_first = against(prev) <= against(next);
+        for (const int edge : {i1, prev_first ? prev : next, prev_first ? next : prev}) {
+            out = clipIncident(ref, inc, face, edge, f);
+            if (out.count > 0) return out;
+        }
     }
     return out;
 }

@@ -162,3 +162,27 @@ TEST_CASE("collidePolygons: the cached separating face and the inradius bound ch
     CHECK(apart > 1000);
     CHECK(cached_rejections == apart);
 }
+
+TEST_CASE("collidePolygons: a short edge beside the face, nearly collinear with a long one, does not hide the overlap")
+{
+    // b's underside: a long edge under a's top face, tilted down by delta over its 9 mm, then a
+    // short level edge beside a. The short one is the most antiparallel to a's face (Box2D's
+    // incident edge) and clips to nothing; the overlap d must still give the long edge's points.
+    const double d = 2e-4, delta = 5e-7, h = 0.5 * kSide, top = h;
+    const Square a(Vec2(0, 0), 0.0);
+    const Vec2 v[5] = {{-3e-3, top - d}, {6e-3, top - d - delta}, {7e-3, top - d - delta}, {7e-3, 12e-3}, {-3e-3, 12e-3}};
+    Vec2 n[5];
+    for (int k = 0; k < 5; ++k) {
+        const Vec2 e = v[(k + 1) % 5] - v[k];
+        n[k] = Vec2(e.y(), -e.x()).normalized();
+    }
+    const ConvexOutline b{5, v, n, Vec2(2e-3, 8e-3)};
+    const ManifoldContact m = collidePolygons(a.outline(), b, kTol);  // delta < kTol: a's face is the reference
+    REQUIRE(m.count == 2);
+    CHECK((m.normal - Vec2(0, 1)).norm() < 1e-15);
+    const int left = m.point[0].x() < m.point[1].x() ? 0 : 1, right = 1 - left;
+    CHECK(std::abs(m.overlap[left] - d) < 1e-15);
+    CHECK(std::abs(m.overlap[right] - (d + delta * 8.0 / 9.0)) < 1e-15);
+    CHECK((m.point[left] - Vec2(-3e-3, top - 0.5 * d)).norm() < 1e-15);
+    CHECK((m.point[right] - Vec2(h, top - 0.5 * m.overlap[right])).norm() < 1e-15);
+}
