@@ -69,7 +69,10 @@ printf 'X' | dd of="$work/run/checkpoint.bin" bs=1 seek=100 conv=notrunc status=
 [ $rc -eq 2 ] || fail "corrupt checkpoint: resume exited $rc, expected 2"
 grep -q "checkpoint.bin: corrupt checkpoint (checksum mismatch); not loaded" "$work/corrupt.txt" || fail "corrupt-checkpoint message: $(cat "$work/corrupt.txt")"
 cp "$work/good.bin" "$work/run/checkpoint.bin"
-"$bin" resume "$work/run" --quiet || fail "resume exited $?"
+# The folder moved, and named by a relative path where the run had an absolute one: it resumes.
+mv "$work/run" "$work/moved" && mkdir "$work/run" && mv "$work/moved" "$work/run/moved"
+(cd "$work/run" && "$bin" resume moved --quiet) || fail "resume of the moved folder by a relative path exited $?"
+mv "$work/run/moved" "$work/moved" && rmdir "$work/run" && mv "$work/moved" "$work/run"
 [ -f "$work/run/summary.json" ] || fail "no summary after resume"
 for f in index.html run.js frames/index.js; do [ -f "$work/run/$f" ] || fail "no $f after resume"; done
 # Traceable: --version names the commit, the compiler and Box2D; summary.json the same build and
@@ -86,7 +89,7 @@ first = open(sys.argv[2]).readline()
 assert f"({b['git_describe']}" in first, (b, first)
 assert b["dirty"] == b["git_describe"].endswith("-dirty"), b
 assert b["box2d"] == "2.4.1" and b["cores"] >= 1 and "-ffp-contract=off" in b["flags"], b
-assert b["command_line"][1:] == ["resume", sys.argv[1].rsplit("/", 1)[0], "--quiet"], b["command_line"]
+assert b["command_line"][1:] == ["resume", "moved", "--quiet"], b["command_line"]
 r = json.load(open(sys.argv[1]))["run_time"]  # the fresh run's forecast, kept through the resume
 assert r["forecast_s"] > 0 and r["actual_s"] > 0 and abs(r["ratio"] - r["actual_s"] / r["forecast_s"]) < 1e-12, r
 PY

@@ -55,7 +55,11 @@ CheckpointStamp checkpointStamp(const ScenarioDef& sc)
     const std::string layout = fmt::format("RunClock {} Contact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}",
                                            sizeof(RunClock), sizeof(Contact), sizeof(PolygonShape), sizeof(Vec2),
                                            ShiftDetector::stateBytes(), sizeof(EnergyBalance));
-    return {fnv1a64(layout), fnv1a64(scenarioJson(sc).dump())};
+    // Not the file's path: the run folder's scenario.toml is read by whatever path the user gives
+    // `resume` (relative, absolute, the folder moved), and it names the same scenario.
+    nlohmann::json scenario = scenarioJson(sc);
+    scenario.erase("file");
+    return {fnv1a64(layout), fnv1a64(scenario.dump())};
 }
 
 void Runner::writeCheckpoint() const
