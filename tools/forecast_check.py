@@ -30,6 +30,9 @@ SHORTEN = {
     "static_box": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilted_box": ["particles.count=700", 'procedure.settle_max="2 s"', TILT_1S],
     "repose": ["particles.count=400", 'procedure.settle_max="2 s"'],
+    "repose_polygons": ["particles.count=400", 'procedure.settle_max="2 s"'],
+    "irregular_polygons": ["particles.count=400", 'procedure.settle_max="2 s"'],
+    "static_polygons": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilting_box": ['procedure.settle_max="1 s"', SHIFT_1S],
     "tilting_box_low_friction": ['procedure.settle_max="1 s"', SHIFT_1S],
     "static_tilt": [TILT_1S.replace("walls", "gravity")],
@@ -59,7 +62,7 @@ def main():
             set_args = [x for s in sets + (["expect=[]"] if sets else []) for x in ("--set", s)]
             check = subprocess.run([a.bin, "check", str(f)] + set_args, capture_output=True, text=True)
             if check.returncode != 0:  # a scenario that does not read: a row saying so, and on
-                rows.append((f.relative_to(ROOT / "scenarios"), check.stderr.strip().replace("|", "/")))
+                rows.append((f.relative_to(ROOT / "scenarios"), "check failed: " + check.stderr.strip().replace("|", "/")))
                 outside.append(str(f.relative_to(ROOT)))
                 continue
             checked = forecast_of(check.stdout)
@@ -69,7 +72,10 @@ def main():
                                  capture_output=True, text=True)
             process_s = time.monotonic() - t0
             if run.returncode not in (0, 5):  # 5: an expectation missed; the timing still counts
-                sys.exit(f"{f}: run exited {run.returncode}: {run.stderr}")
+                # A failed run: a row saying so, and on with the others.
+                rows.append((f.relative_to(ROOT / "scenarios"), f"run exited {run.returncode}: " + run.stderr.strip().replace("|", "/")))
+                outside.append(str(f.relative_to(ROOT)))
+                continue
             summary = json.loads((out / "summary.json").read_text())
             rt, tm = summary["run_time"], summary["timings"]
             settle_max = summary["scenario"]["procedure"]["settle_max_s"]
@@ -89,7 +95,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if len(r) == 2:
-            print(f"| {r[0]} | check failed: {r[1]} |||||||||")
+            print(f"| {r[0]} | {r[1]} |||||||||")
             continue
         print(f"| {r[0]} | {r[1] or '-'} | {r[2]} | {r[3]:.3g} | {r[4]:.3g} | {r[5]:.3g} | {r[6]:.3g} | {r[7]:.3g} "
               f"| {r[8]:.2f} | {r[9]:.2f} |")
