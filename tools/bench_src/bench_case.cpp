@@ -24,6 +24,11 @@ WorldDef benchWorldDef(const BenchCase& c, int threads)
         def.contact.rolling = "none";
         def.contact.slip_reset = "spring_dashpot";
     }
+    if (c.law == "paper_reduced") {
+        // The defaults before issue 9's calibration (d1f4a54's bench): the same work, side by side.
+        def.contact.rolling = c.shape == "disc" ? "paper_reduced" : "none";
+        def.contact.slip_reset = "spring";
+    }
     def.threads = threads;
     def.energy_balance = c.energy;
     def.reorder_every = c.reorder_every;

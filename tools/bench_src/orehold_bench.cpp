@@ -79,8 +79,9 @@ int main(int argc, char** argv)
     app.add_option("--copies", c.copies, "wide: boxes side by side")->check(CLI::Range(1, 10000));
     app.add_option("--shape", c.shape)->check(CLI::IsMember({"disc", "pentagon", "hexagon", "octagon", "irregular"}));
     app.add_option("--law", c.law, "paper: the full law (the paper's cap for discs); lammps: rolling none, "
-                                   "slip reset of spring + dashpot, as the LAMMPS deck")
-        ->check(CLI::IsMember({"paper", "lammps"}));
+                                   "slip reset of spring + dashpot, as the LAMMPS deck; paper_reduced: the reduced "
+                                   "cap and the spring reset, the defaults of d1f4a54 (to compare with that build)")
+        ->check(CLI::IsMember({"paper", "lammps", "paper_reduced"}));
     app.add_option("--threads", threads, "thread counts, e.g. 1,2 (0: all cores); run side by side")
         ->delimiter(',')->check(CLI::Range(0, 256));
     app.add_option("--steps", steps, "timed steps per repeat")->check(CLI::Range(1, 100000000));
