@@ -58,7 +58,12 @@ TEST_CASE("forecast: a lattice fill settles, runs on, and measures, all with eve
     REQUIRE(f.phases.size() == 3);
     const double steps = (settle + 0.5 + 0.2) / dt * 1000;
     CHECK(f.particle_steps == doctest::Approx(steps).epsilon(1e-12));
-    CHECK(f.wall_s == doctest::Approx(steps * kPackedCostFactor / rate + 1000 * 2e-5).epsilon(1e-12));
+    CHECK(f.wall_s == doctest::Approx(steps * kPackedCostFactorDiscs / rate + 1000 * 2e-5).epsilon(1e-12));
+    // Polygons cost their own factor, a mixture its share of each.
+    s.shapes.shape = ShapeKind::polygon;
+    CHECK(forecastRun(s, 1000, dt, rate, 0).wall_s == doctest::Approx(steps * kPackedCostFactorPolygons / rate).epsilon(1e-12));
+    s.shapes.polygon_fraction = 0.25;
+    CHECK(packedCostFactor(s.shapes) == doctest::Approx(0.75 * kPackedCostFactorDiscs + 0.25 * kPackedCostFactorPolygons));
 }
 
 TEST_CASE("forecast: layers settle one after the other with a growing count; a tilt's ramp adds to the events")

@@ -77,6 +77,12 @@ std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n)
     return out;
 }
 
+double packedCostFactor(const ShapeDef& shapes)
+{
+    const double polygons = shapes.shape == ShapeKind::polygon ? shapes.polygon_fraction : 0.0;
+    return kPackedCostFactorDiscs + polygons * (kPackedCostFactorPolygons - kPackedCostFactorDiscs);
+}
+
 double forecastParticleSteps(const std::vector<ForecastPhase>& phases, double dt_s)
 {
     double sum = 0;
@@ -115,7 +121,7 @@ Forecast forecastRun(const ScenarioDef& s, int n, double dt_s, double particle_s
     f.phases = forecastPhases(s, n);
     f.time_step_s = dt_s;
     f.particle_steps = forecastParticleSteps(f.phases, dt_s);
-    f.wall_s = f.particle_steps * kPackedCostFactor / particle_steps_per_s + n * startup_s;
+    f.wall_s = f.particle_steps * packedCostFactor(s.shapes) / particle_steps_per_s + n * startup_s;
     return f;
 }
 

@@ -18,9 +18,14 @@ constexpr double kTypicalSettleFraction = 0.25;
 /// Share of the particles a removed wall lets go into a sink (paper/repose.toml: 766 of 1200).
 constexpr double kTypicalDischargedFraction = 0.6;
 /// A settled bed costs this much more per particle-step than the calibration's loose lattice (its
-/// contacts): paper/static_box.toml with 700 discs ran at 1.27e7 particle-steps per CPU second,
-/// its calibration at 2.5e7 (forecast_check.py).
-constexpr double kPackedCostFactor = 2.0;
+/// contacts), discs and polygons apart: a polygon's contact is a manifold, several times a disc's.
+/// Each is twice the median actual/forecast of tools/forecast_check.py's table with the factor 2
+/// for both (b4a0233, quiet 2-core machine: 0.73 over the 19 disc scenarios, 2.93 over the 3
+/// polygon ones; README "Run-time forecast against the run").
+constexpr double kPackedCostFactorDiscs = 1.5;
+constexpr double kPackedCostFactorPolygons = 6.0;
+/// The factor of a scenario's particles: by the share of polygons among them.
+double packedCostFactor(const ShapeDef& shapes);
 
 /// One stretch of a run.
 struct ForecastPhase {
@@ -73,7 +78,7 @@ struct Forecast {
     std::vector<ForecastPhase> phases;
     double time_step_s = 0;
     double particle_steps = 0;
-    double wall_s = 0;  ///< particle_steps * kPackedCostFactor / the rate, plus every particle's start-up
+    double wall_s = 0;  ///< particle_steps * packedCostFactor / the rate, plus every particle's start-up
 };
 
 /// The forecast for n particles at time step dt_s, a wall-clock rate of particle_steps_per_s and a
