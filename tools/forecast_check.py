@@ -25,13 +25,14 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 TILT_1S = 'procedure.events=[{type="tilt", angle="10 deg", duration="1 s", method="walls"}]'
 SHIFT_1S = ('procedure.events=[{type="remove_wall", wall="left_fill"}, {type="remove_wall", wall="right_fill"}, '
             '{type="tilt", angle="5 deg", at="0.5 s", duration="1 s", method="gravity"}]')
+REPOSE_400 = ["particles.count=400", 'procedure.settle_max="2 s"']
 SHORTEN = {
     "capesize_section": ['particles.fill_height="4 m"'],  # settle_max as shipped: a shorter one ends every settle
     "static_box": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilted_box": ["particles.count=700", 'procedure.settle_max="2 s"', TILT_1S],
-    "repose": ["particles.count=400", 'procedure.settle_max="2 s"'],
-    "repose_polygons": ["particles.count=400", 'procedure.settle_max="2 s"'],
-    "irregular_polygons": ["particles.count=400", 'procedure.settle_max="2 s"'],
+    "repose": REPOSE_400,
+    "repose_polygons": REPOSE_400,
+    "irregular_polygons": REPOSE_400,
     "static_polygons": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilting_box": ['procedure.settle_max="1 s"', SHIFT_1S],
     "tilting_box_low_friction": ['procedure.settle_max="1 s"', SHIFT_1S],
@@ -61,9 +62,12 @@ def main():
             sets = SHORTEN.get(f.stem, [])
             set_args = [x for s in sets + (["expect=[]"] if sets else []) for x in ("--set", s)]
             check = subprocess.run([a.bin, "check", str(f)] + set_args, capture_output=True, text=True)
-            if check.returncode != 0:  # a scenario that does not read: a row saying so, and on
-                rows.append((f.relative_to(ROOT / "scenarios"), "check failed: " + check.stderr.strip().replace("|", "/")))
+            def failed(what, stderr):  # a row saying so, and on with the others
+                rows.append((f.relative_to(ROOT / "scenarios"), what + ": " + stderr.strip().replace("|", "/")))
                 outside.append(str(f.relative_to(ROOT)))
+
+            if check.returncode != 0:  # a scenario that does not read
+                failed("check failed", check.stderr)
                 continue
             checked = forecast_of(check.stdout)
             out = work / f.stem
@@ -72,9 +76,7 @@ def main():
                                  capture_output=True, text=True)
             process_s = time.monotonic() - t0
             if run.returncode not in (0, 5):  # 5: an expectation missed; the timing still counts
-                # A failed run: a row saying so, and on with the others.
-                rows.append((f.relative_to(ROOT / "scenarios"), f"run exited {run.returncode}: " + run.stderr.strip().replace("|", "/")))
-                outside.append(str(f.relative_to(ROOT)))
+                failed(f"run exited {run.returncode}", run.stderr)
                 continue
             summary = json.loads((out / "summary.json").read_text())
             rt, tm = summary["run_time"], summary["timings"]

@@ -26,7 +26,7 @@ WorldDef benchWorldDef(const BenchCase& c, int threads)
     }
     if (c.law == "paper_reduced") {
         // The defaults before issue 9's calibration (d1f4a54's bench): the same work, side by side.
-        def.contact.rolling = c.shape == "disc" ? "paper_reduced" : "none";
+        if (c.shape == "disc") def.contact.rolling = "paper_reduced";
         def.contact.slip_reset = "spring";
     }
     def.threads = threads;
