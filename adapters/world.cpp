@@ -9,6 +9,7 @@
 #include "contact_law/damping.h"
 #include "contact_law/hertz.h"
 #include "errors.h"
+#include "parallel_for.h"
 
 namespace oh {
 namespace {
@@ -241,14 +242,12 @@ void World::frameForces()
 {
     const FrameMotion& f = frame_;
     if (!f.active()) return;
-    const int64_t n = int64_t(p_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-    for (int64_t i = 0; i < n; ++i) {
+    parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) {
         // The velocity is the half-step one the contact dashpots see too (kickDrift): the
         // Coriolis force lags by dt/2, an error of order omega dt, and does no work either way.
         p_.force[i] += p_.mass[i] * f.acceleration(p_.pos[i], p_.vel[i]);
         p_.torque[i] -= p_.inertia[i] * f.alpha_rad_s2;
-    }
+    });
 }
 
 void World::advanceTo(double t_end_s)
@@ -258,15 +257,19 @@ void World::advanceTo(double t_end_s)
 
 void World::kickDrift()
 {
-    const double h = 0.5 * dt_;
-    const int64_t n = int64_t(p_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-    for (int64_t i = 0; i < n; ++i) {
-        p_.vel[i] += (h / p_.mass[i]) * p_.force[i];
-        p_.omega[i] += h * p_.torque[i] / p_.inertia[i];
-        p_.pos[i] += dt_ * p_.vel[i];
-        p_.angle[i] += dt_ * p_.omega[i];
-    }
+    const double h = 0.5 * dt_, dt = dt_;
+    // The arrays by local pointer and the closure by value: an Eigen store may alias anything,
+    // and would make the compiler reload every array's address at each particle.
+    Vec2 *vel = p_.vel.data(), *pos = p_.pos.data();
+    double *omega = p_.omega.data(), *angle = p_.angle.data();
+    const Vec2* force = p_.force.data();
+    const double *mass = p_.mass.data(), *torque = p_.torque.data(), *inertia = p_.inertia.data();
+    parallelFor(int64_t(p_.size()), threads_, parallel(), [=](int64_t i) {
+        vel[i] += (h / mass[i]) * force[i];
+        omega[i] += h * torque[i] / inertia[i];
+        pos[i] += dt * vel[i];
+        angle[i] += dt * omega[i];
+    });
 }
 
 void World::moveWalls()
@@ -298,12 +301,19 @@ void World::findPairs()
     // Which particles left their fat boxes: a read-only test on all threads. Then the tree takes
     // them one at a time in index order, as when every particle went through move().
     const size_t n = p_.size();
+    const auto leaving = [&](size_t begin, size_t end) {
+        return broadphase_.leavingCircles(begin, end, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
+                                          p_.vel.data(), dt_, particle_moved_.data());
+    };
     int left = 0;
-#pragma omp parallel num_threads(threads_) if (parallel()) reduction(| : left)
-    {
-        const size_t t = size_t(omp_get_thread_num()), threads = size_t(omp_get_num_threads());
-        left |= broadphase_.leavingCircles(n * t / threads, n * (t + 1) / threads, particle_proxy_.data(), p_.pos.data(),
-                                         p_.radius.data(), p_.vel.data(), dt_, particle_moved_.data());
+    if (!parallel()) {
+        left = leaving(0, n);
+    } else {
+#pragma omp parallel num_threads(threads_) reduction(| : left)
+        {
+            const size_t t = size_t(omp_get_thread_num()), threads = size_t(omp_get_num_threads());
+            left |= leaving(n * t / threads, n * (t + 1) / threads);
+        }
     }
     if (left)
         for (size_t i = 0; i < p_.size(); ++i) {
@@ -348,36 +358,40 @@ void World::rotationCap()
     double* torque = p_.torque.data();
     uint8_t* locked = p_.locked.data();
     double* cap_torque = energy_on_ ? cap_torque_.data() : nullptr;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-    for (int64_t i = 0; i < n; ++i) {
-        if (shape[i] >= 0) continue;  // not a disc: the cap stands in for angularity; polygons have their own
+    parallelFor(n, threads_, parallel(), [=](int64_t i) {
+        if (shape[i] >= 0) return;  // not a disc: the cap stands in for angularity; polygons have their own
         if (cap_torque) cap_torque[i] = torque[i];
         const RotationCapResult r = applyRotationCap(model, torque[i], m_lim[i]);
         torque[i] = r.torque;
         locked[i] = r.locked;
-    }
+    });
 }
 
 void World::kick()
 {
-    const double h = 0.5 * dt_;
+    const double h = 0.5 * dt_, locked_spin = locked_spin_;
     const int64_t n = int64_t(p_.size());
-    int64_t bad = n;  // the first particle with a non-finite state, n when none
     const bool cap_loss = energy_on_ && isParticleCap(law_.rolling);
     if (cap_loss) cap_loss_.assign(p_.size(), 0.0);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel()) reduction(min : bad)
-    for (int64_t i = 0; i < n; ++i) {
-        const double omega_half = p_.omega[i];
-        p_.vel[i] += (h / p_.mass[i]) * p_.force[i];
-        p_.omega[i] = p_.locked[i] ? locked_spin_ : p_.omega[i] + h * p_.torque[i] / p_.inertia[i];
-        if (cap_loss && p_.isDisc(size_t(i)) && (p_.locked[i] || cap_torque_[i] != p_.torque[i])) {
+    // By local pointer, as in kickDrift.
+    Vec2* vel = p_.vel.data();
+    double* omega = p_.omega.data();
+    const Vec2 *force = p_.force.data(), *pos = p_.pos.data();
+    const double *mass = p_.mass.data(), *torque = p_.torque.data(), *inertia = p_.inertia.data();
+    const uint8_t* locked = p_.locked.data();
+    // The first particle with a non-finite state, n when none.
+    const int64_t bad = parallelFirst(n, threads_, parallel(), [=](int64_t i) {
+        const double omega_half = omega[i];
+        vel[i] += (h / mass[i]) * force[i];
+        omega[i] = locked[i] ? locked_spin : omega[i] + h * torque[i] / inertia[i];
+        if (cap_loss && p_.isDisc(size_t(i)) && (locked[i] || cap_torque_[i] != torque[i])) {
             // This half kick, and the next step's first one, which will use the same capped torque.
-            const double omega_next = p_.omega[i] + h * p_.torque[i] / p_.inertia[i];
-            cap_loss_[i] = capDissipation(p_.inertia[i], h, cap_torque_[i], omega_half, p_.omega[i])
-                           + capDissipation(p_.inertia[i], h, cap_torque_[i], p_.omega[i], omega_next);
+            const double omega_next = omega[i] + h * torque[i] / inertia[i];
+            cap_loss_[i] = capDissipation(inertia[i], h, cap_torque_[i], omega_half, omega[i])
+                           + capDissipation(inertia[i], h, cap_torque_[i], omega[i], omega_next);
         }
-        if (!std::isfinite(p_.vel[i].x() + p_.vel[i].y() + p_.omega[i] + p_.pos[i].x() + p_.pos[i].y())) bad = std::min(bad, i);
-    }
+        return !std::isfinite(vel[i].x() + vel[i].y() + omega[i] + pos[i].x() + pos[i].y());
+    });
     if (bad < n)
         throw SimulationError(fmt::format(
             "blow-up at step {} (t = {:.6g} s): particle {} has a non-finite position or "

@@ -11,6 +11,7 @@
 
 #include "contact_geometry.h"
 #include "contact_law/contact_point.h"
+#include "parallel_for.h"
 #include "polygon_contact.h"
 #include "world.h"
 
@@ -20,9 +21,17 @@ namespace {
 /// Contacts per block: small enough that a block's points stay in the first-level cache.
 constexpr size_t kBlock = 128;
 
+/// The particle arrays the points read, by local pointer: a store into a row (an Eigen store
+/// may alias anything) would otherwise make the compiler reload each array's address.
+struct BodyArrays {
+    const Vec2 *pos, *vel;
+    const double *omega, *radius;
+    explicit BodyArrays(const Particles& p) : pos(p.pos.data()), vel(p.vel.data()), omega(p.omega.data()), radius(p.radius.data()) {}
+};
+
 /// One point of contact c into `row`: kinematics, the point's share of the dashpots, and the
 /// spring carried over by feature (a new feature starts unloaded). first < 0: the wall is first.
-inline void writeRow(const Particles& p, const Contact& c, size_t u, int first, const WallState* wall, int second,
+inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first, const WallState* wall, int second,
                      const Vec2& normal, const Vec2& point, double overlap, uint32_t feature, int k, int count,
                      bool hertz, ContactPointRow& row)
 {
@@ -69,9 +78,7 @@ void World::contactForces()
     }
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds.
-        const int64_t n_particles = int64_t(p_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-        for (int64_t i = 0; i < n_particles; ++i) polygons_->turn(p_, size_t(i));
+        parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) { polygons_->turn(p_, size_t(i)); });
     }
     const size_t blocks = (n + kBlock - 1) / kBlock;
     blow_ups_.assign(blocks, BlowUp{});
@@ -80,13 +87,13 @@ void World::contactForces()
         contact_energy_.resize(n);
         block_energy_.resize(size_t(threads_));
     }
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-    for (size_t b = 0; b < blocks; ++b) {
+    parallelFor(int64_t(blocks), threads_, parallel(), [&](int64_t block) {
+        const size_t b = size_t(block);
         ContactPointStream& points = block_points_[size_t(omp_get_thread_num())];
         points.resize(2 * kBlock);  // at most two points per contact; rows are written, not zeroed
         const size_t end = std::min(n, (b + 1) * kBlock);
         const size_t count = emitContactPoints(b * kBlock, end, points.data(), blow_ups_[b]);
-        if (blow_ups_[b].hit) continue;
+        if (blow_ups_[b].hit) return;
         ContactEnergy* energy = nullptr;
         if (energy_on_) {
             block_energy_[size_t(omp_get_thread_num())].resize(2 * kBlock);
@@ -100,7 +107,7 @@ void World::contactForces()
         else
             gather ? sumContactPoints<false, true>(points.data(), count, nullptr)
                    : sumContactPoints<false, false>(points.data(), count, nullptr);
-    }
+    });
     for (const BlowUp& e : blow_ups_)
         if (e.hit) overlapBlowUp(e.particle, e.overlap, e.radius, e.other, e.wall);
     if (gather) gatherContactResults();
@@ -112,36 +119,40 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
     const size_t n_pair = contacts_.particle.size();
     const bool hertz = law_.normal == NormalModel::hertz;  // spheres only: never with polygons
     const bool discs = p_.shapes.empty();
+    const BodyArrays b(p_);
+    const double max_overlap = max_overlap_fraction_;
+    Contact* const pairs = contacts_.particle.data();
+    Contact* const walls = contacts_.wall.data();
     size_t count = 0;
     for (size_t u = begin; u < std::min(end, n_pair); ++u) {
-        Contact& c = contacts_.particle[u];
+        Contact& c = pairs[u];
         if (!discs && (!p_.isDisc(c.i) || !p_.isDisc(c.j))) {
             count += size_t(emitManifoldPoints(u, rows + count, blow_up));
         } else {
             ContactPoint g;
-            if (!discDiscContact(p_.pos[c.i], p_.radius[c.i], p_.pos[c.j], p_.radius[c.j], g)) {
+            if (!discDiscContact(b.pos[c.i], b.radius[c.i], b.pos[c.j], b.radius[c.j], g)) {
                 apart(c, u);
                 continue;
             }
-            const double r_min = std::min(p_.radius[c.i], p_.radius[c.j]);
-            if (g.overlap > max_overlap_fraction_ * r_min) blowUp(blow_up, c, c.i, c.j, g.overlap, r_min);
-            writeRow(p_, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
+            const double r_min = std::min(b.radius[c.i], b.radius[c.j]);
+            if (g.overlap > max_overlap * r_min) blowUp(blow_up, c, c.i, c.j, g.overlap, r_min);
+            writeRow(b, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
     for (size_t u = std::max(begin, n_pair); u < end; ++u) {
-        Contact& c = contacts_.wall[u - n_pair];
+        Contact& c = walls[u - n_pair];
         if (!discs && !p_.isDisc(c.i)) {
             count += size_t(emitManifoldPoints(u, rows + count, blow_up));
         } else {
             const WallState& w = wall_state_[c.j];
             ContactPoint g;
-            if (!segmentDiscContact(w.a, w.b, p_.pos[c.i], p_.radius[c.i], g)) {
+            if (!segmentDiscContact(w.a, w.b, b.pos[c.i], b.radius[c.i], g)) {
                 apart(c, u);
                 continue;
             }
-            if (g.overlap > max_overlap_fraction_ * p_.radius[c.i]) blowUp(blow_up, c, -1, c.i, g.overlap, p_.radius[c.i]);
-            writeRow(p_, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
+            if (g.overlap > max_overlap * b.radius[c.i]) blowUp(blow_up, c, -1, c.i, g.overlap, b.radius[c.i]);
+            writeRow(b, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
@@ -165,7 +176,7 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
             blowUp(blow_up, c, first, second, m.overlap[k], r_min);
             return 0;
         }
-        writeRow(p_, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
+        writeRow(BodyArrays(p_), c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
     }
     return m.count;
 }
@@ -179,17 +190,21 @@ template <bool kHertz>
 void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const
 {
     // The pair's constants by the row's entry in the pair table: [particle pair, wall pair].
+    // Locals: the byte store into a row may alias anything, the World's members included.
     const PairLaw* const table[2] = {law_.pairs.pp.data(), law_.pairs.pw.data()};
+    const bool friction = law_.friction;
+    const SlipReset reset = law_.reset;
+    const double dt = dt_;
     for (size_t q = 0; q < count; ++q) {
         ContactPointRow& r = rows[q];
         const PairLaw& pl = table[r.first < 0][r.pair];
         const double k_n = (r.count > 1 ? 0.5 : 1.0) * pl.k_n;
         // Hertz: per metre of contact radius (hertz.h); spheres make one-point contacts only.
-        const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, r.c_n, law_.friction,
-                                                  {kMindlin * pl.g_star, r.c_t, pl.mu, law_.reset}, true}
-                                    : PointParams{k_n, r.c_n, law_.friction, {pl.kappa * k_n, r.c_t, pl.mu, law_.reset}};
+        const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, r.c_n, friction,
+                                                  {kMindlin * pl.g_star, r.c_t, pl.mu, reset}, true}
+                                    : PointParams{k_n, r.c_n, friction, {pl.kappa * k_n, r.c_t, pl.mu, reset}};
         const double xi_old = r.xi;
-        const PointForce f = evaluatePoint(p, r.motion, dt_, r.xi);
+        const PointForce f = evaluatePoint(p, r.motion, dt, r.xi);
         r.f_n = f.f_n;
         r.f_t = f.f_t;
         r.sliding = f.sliding;
@@ -198,7 +213,7 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
             // point for discs and spheres; a polygon's two points take half each).
             const Contact& c = contactAt(size_t(r.contact));
             const double f_t_old = c.touching && c.points == r.count ? c.f_t / r.count : 0.0;
-            energy[q] = evaluatePointEnergy(p, r.motion, dt_, f, xi_old, r.xi, f_t_old);
+            energy[q] = evaluatePointEnergy(p, r.motion, dt, f, xi_old, r.xi, f_t_old);
         }
     }
 }
@@ -208,13 +223,22 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
 {
     // Ai et al.'s per-contact models; the paper's cap acts per particle (World::rotationCap).
     const bool rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
+    // By local pointer: an Eigen store or a byte store may alias anything, and would make the
+    // compiler reload every array's address at each point.
+    Contact* const pairs = contacts_.particle.data();
+    Contact* const walls = contacts_.wall.data();
+    const size_t n_pair = contacts_.particle.size();
+    const Vec2* const pos = p_.pos.data();
+    Vec2* const force_sum = p_.force.data();
+    double* const torque_sum = p_.torque.data();
+    uint16_t* const contact_count = p_.contact_count.data();
     Vec2 centre = Vec2::Zero();
     ContactResult out;
     ContactEnergy contact_energy;
     for (size_t q = 0; q < count; ++q) {
         const ContactPointRow& r = rows[q];
         const bool wall = r.first < 0;
-        Contact& c = contactAt(size_t(r.contact));
+        Contact& c = wall ? walls[size_t(r.contact) - n_pair] : pairs[r.contact];
         const int i = r.first, j = r.second;
         const Vec2 force = r.f_n * r.normal + r.f_t * perp(r.normal);
         if (r.k == 0) {
@@ -239,8 +263,8 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             if (wall) contact_energy.wall_work += force.dot(wall_state_[c.j].velocityAt(r.point)) * dt_;
         }
         out.force += force;
-        out.torque_second += cross(r.point - p_.pos[j], force);
-        if (!wall) out.torque_first -= cross(r.point - p_.pos[i], force);
+        out.torque_second += cross(r.point - pos[j], force);
+        if (!wall) out.torque_first -= cross(r.point - pos[i], force);
         c.f_n += r.f_n;
         c.f_t += r.f_t;
         c.sliding |= r.sliding;
@@ -268,13 +292,13 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             continue;
         }
         // One thread: the gather's additions in the gather's order (pair-list order per particle).
-        p_.force[j] += out.force;
-        p_.torque[j] += out.torque_second;
-        ++p_.contact_count[j];
+        force_sum[j] += out.force;
+        torque_sum[j] += out.torque_second;
+        ++contact_count[j];
         if (!wall) {
-            p_.force[i] -= out.force;
-            p_.torque[i] += out.torque_first;
-            ++p_.contact_count[i];
+            force_sum[i] -= out.force;
+            torque_sum[i] += out.torque_first;
+            ++contact_count[i];
         }
     }
 }
@@ -328,9 +352,7 @@ void World::buildIncidence()
 
 void World::gatherContactResults()
 {
-    const int64_t n = int64_t(p_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_) if (parallel())
-    for (int64_t p = 0; p < n; ++p) {
+    parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t p) {
         Vec2 f = p_.mass[p] * gravity_;
         double torque = 0.0;
         int count = 0;
@@ -344,7 +366,7 @@ void World::gatherContactResults()
         p_.force[p] = f;
         p_.torque[p] = torque;
         p_.contact_count[p] = uint16_t(count);
-    }
+    });
 }
 
 } // namespace oh

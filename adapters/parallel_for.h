@@ -1,0 +1,43 @@
+#pragma once
+// The loops of World::step on the threads, or as plain loops. An OpenMP region whose `if` is
+// false still enters libgomp (a team of one, a futex wake at its end) and runs an outlined body
+// that reads every array through a shared struct: about 5 % of a one-thread step. So the serial
+// case never enters a region, and runs a copy of the body: the region takes the original's
+// address, after which any store might change it and its captures would be reloaded each pass.
+#include <algorithm>
+#include <cstdint>
+
+namespace oh {
+
+/// body(i) for i in [0, n): on `threads` threads in static chunks when `parallel`.
+template <class Body>
+inline void parallelFor(int64_t n, int threads, bool parallel, Body&& body)
+{
+    if (!parallel) {
+        auto serial = body;
+        for (int64_t i = 0; i < n; ++i) serial(i);
+        return;
+    }
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int64_t i = 0; i < n; ++i) body(i);
+}
+
+/// As parallelFor, for a body that returns true where it finds something wrong: the smallest
+/// such i, or n when there is none (the same with any number of threads).
+template <class Body>
+inline int64_t parallelFirst(int64_t n, int threads, bool parallel, Body&& body)
+{
+    int64_t first = n;
+    if (!parallel) {
+        auto serial = body;
+        for (int64_t i = 0; i < n; ++i)
+            if (serial(i)) first = std::min(first, i);
+        return first;
+    }
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : first)
+    for (int64_t i = 0; i < n; ++i)
+        if (body(i)) first = std::min(first, i);
+    return first;
+}
+
+} // namespace oh
