@@ -6,6 +6,7 @@
 #include <vector>
 #include <doctest/doctest.h>
 
+#include "errors.h"
 #include "packing.h"
 #include "polygon_shape.h"
 #include "random.h"
@@ -95,4 +96,24 @@ TEST_CASE("threads: out of range is refused")
     def.threads = -1;
     CHECK_THROWS_WITH(World(def, p, boxWalls(0.1, 0.3, false)),
                       doctest::Contains("threads = -1: out of range (allowed: 0 = all cores, or 1 to 1024)"));
+}
+
+TEST_CASE("threads: a blow-up names the first particle gone non-finite, with one thread or two")
+{
+    // 1200 discs apart (above World::kParallelParticles); three spin non-finite, two in the first
+    // thread's half (a spin, not a velocity: a non-finite position would reach its neighbours
+    // through the broadphase). The lower index is named, whichever thread finds its own first.
+    Particles p;
+    for (int k = 0; k < 1200; ++k) p.addDisc(Vec2(0.01 * (k % 40) + 0.005, 0.01 * (k / 40) + 0.005), 0.004, 3000);
+    p.omega[900] = INFINITY;
+    p.omega[400] = -INFINITY;
+    p.omega[150] = std::nan("");
+    for (int threads : {1, 2}) {
+        CAPTURE(threads);
+        WorldDef def;
+        def.threads = threads;
+        def.contact.rolling = "none";  // the paper's cap would hold a still particle at zero spin
+        World w(def, p, {});
+        CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("particle 150 has a non-finite"), SimulationError);
+    }
 }
