@@ -18,8 +18,12 @@ inline void parallelFor(int64_t n, int threads, bool parallel, Body&& body)
         for (int64_t i = 0; i < n; ++i) serial(i);
         return;
     }
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int64_t i = 0; i < n; ++i) body(i);
+#pragma omp parallel num_threads(threads)
+    {
+        auto local = body;  // each thread's own copy, for the same reason
+#pragma omp for schedule(static)
+        for (int64_t i = 0; i < n; ++i) local(i);
+    }
 }
 
 /// As parallelFor, for a body that returns true where it finds something wrong: the smallest
@@ -34,9 +38,13 @@ inline int64_t parallelFirst(int64_t n, int threads, bool parallel, Body&& body)
             if (serial(i)) first = std::min(first, i);
         return first;
     }
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : first)
-    for (int64_t i = 0; i < n; ++i)
-        if (body(i)) first = std::min(first, i);
+#pragma omp parallel num_threads(threads) reduction(min : first)
+    {
+        auto local = body;
+#pragma omp for schedule(static)
+        for (int64_t i = 0; i < n; ++i)
+            if (local(i)) first = std::min(first, i);
+    }
     return first;
 }
 
