@@ -20,8 +20,8 @@ inline void parallelFor(int64_t n, int threads, bool parallel, Body&& body)
     }
 #pragma omp parallel num_threads(threads)
     {
-        auto local = body;  // each thread's own copy, for the same reason
-#pragma omp for schedule(static)
+        auto local = body;  // each thread's own copy, for the same reason; the region's end is the barrier
+#pragma omp for schedule(static) nowait
         for (int64_t i = 0; i < n; ++i) local(i);
     }
 }
@@ -41,7 +41,7 @@ inline int64_t parallelFirst(int64_t n, int threads, bool parallel, Body&& body)
 #pragma omp parallel num_threads(threads) reduction(min : first)
     {
         auto local = body;
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
         for (int64_t i = 0; i < n; ++i)
             if (local(i)) first = std::min(first, i);
     }
