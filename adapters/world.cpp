@@ -306,7 +306,7 @@ void World::findPairs()
                                           p_.vel.data(), dt_, particle_moved_.data());
     };
     int left = 0;
-    if (!parallel()) {
+    if (!parallel()) {  // no region at all for one thread (parallel_for.h says why)
         left = leaving(0, n);
     } else {
 #pragma omp parallel num_threads(threads_) reduction(| : left)
