@@ -13,13 +13,15 @@ struct ContactPoint {
     Vec2 point;     ///< m, the middle of the overlap
 };
 
-/// Disc i at ci (radius ri) against disc j at cj. False when apart.
+/// Disc i at ci (radius ri) against disc j at cj. False when apart, and when a position is not
+/// finite: a particle gone bad must not hand its NaN to its neighbours, or the blow-up report
+/// would name one of them instead of it.
 inline bool discDiscContact(const Vec2& ci, double ri, const Vec2& cj, double rj, ContactPoint& out)
 {
     const Vec2 d = cj - ci;
     const double dist2 = d.squaredNorm();
     const double rsum = ri + rj;
-    if (dist2 >= rsum * rsum) return false;
+    if (!(dist2 < rsum * rsum)) return false;
     const double dist = std::sqrt(dist2);
     out.normal = dist > 0 ? Vec2(d / dist) : Vec2(1, 0);
     out.overlap = rsum - dist;

@@ -118,6 +118,14 @@ TEST_CASE("a blow-up stops the run with a diagnosis naming the particle and the 
     World w(def, p, {});
     CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("particle 0 has a non-finite"), SimulationError);
 
+    // A disc gone bad between two it touches is the one named, not a neighbour it would have
+    // handed its NaN through the contacts.
+    Particles row;
+    for (int k = 0; k < 3; ++k) row.addDisc(Vec2(0.0079 * k, 0), 4e-3, 3000);
+    row.vel[1] = Vec2(std::nan(""), 0);
+    World touching(def, row, {});
+    CHECK_THROWS_WITH_AS(touching.step(), doctest::Contains("particle 1 has a non-finite"), SimulationError);
+
     // Discs driven together far faster than the stiffness can stop them.
     p.vel[0] = Vec2(200.0, 0);
     p.vel[1] = Vec2(-200.0, 0);
