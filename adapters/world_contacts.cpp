@@ -171,12 +171,13 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
         apart(c, u);
         return 0;
     }
+    const BodyArrays b(p_);
     for (int k = 0; k < m.count; ++k) {
         if (m.overlap[k] > max_overlap_fraction_ * r_min) {
             blowUp(blow_up, c, first, second, m.overlap[k], r_min);
             return 0;
         }
-        writeRow(BodyArrays(p_), c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
+        writeRow(b, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
     }
     return m.count;
 }
