@@ -91,6 +91,8 @@ add_library(orehold_app STATIC
   app/run/rule_compare.cpp
   app/run/wall_results.cpp
   app/run/run_checkpoint.cpp
+  app/run/fill_state.cpp
+  app/run/run_fill_state.cpp
   app/run/run_figures.cpp
   app/run/run_outputs.cpp
   app/run/runner.cpp
@@ -163,6 +165,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_box.cpp
     tests/test_broadphase.cpp
     tests/test_checkpoint.cpp
+    tests/test_fill_state.cpp
     tests/test_contact_law.cpp
     tests/test_lammps_export.cpp
     tests/test_disc_on_wall.cpp

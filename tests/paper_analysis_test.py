@@ -1,6 +1,7 @@
 """tools/paper_analysis.py with known answers: mean, standard error and SD; the weighted slope
 and its standard error; Janssen's sigma_z at its two limits; the tilt increments of made-up
-wall bins (tilted minus upright, only the bins below the surface on the side walls)."""
+wall bins (tilted minus upright, only the bins below the surface on the side walls); the 2-SE
+rule that tells two means apart; the inverse interpolation of the equivalent M_lim."""
 import math
 import os
 import sys
@@ -41,6 +42,19 @@ near("Janssen at small depth", pa.janssen_sigma_z(gamma, c1, k, 1e-6), gamma * 1
 near("Janssen deep", pa.janssen_sigma_z(gamma, c1, k, 100.0), gamma / (c1 * k), 1e-6)
 near("Janssen without wall friction", pa.janssen_sigma_z(gamma, 0.0, k, 0.5), gamma * 0.5, 1e-9)
 near("Janssen above the surface", pa.janssen_sigma_z(gamma, c1, k, -1.0), 0.0, 0.0)
+
+# Two means differ beyond 2 SE of their difference: 3 - 0 against SE hypot(1, 1) = 1.414 (2 SE 2.83).
+diff, se, differs = pa.differ(3.0, 1.0, 0.0, 1.0)
+near("difference", diff, 3.0, 1e-12)
+near("SE of the difference", se, math.sqrt(2.0), 1e-12)
+if not differs or pa.differ(2.8, 1.0, 0.0, 1.0)[2] or pa.differ(5.0, float("nan"), 0.0, 1.0)[2]:
+    fails.append("differ: 3 vs 0 at SE 1 each differ; 2.8 vs 0 tie; no SE never decides")
+# The curve (0, 10) (1, 30) (2, 40): 35 at x = 1.5, 20 at 0.5; 45 is off the curve.
+curve = [(0.0, 10.0), (1.0, 30.0), (2.0, 40.0)]
+near("interpolate on the second piece", pa.interpolate_x(curve, 35.0), 1.5, 1e-12)
+near("interpolate on the first piece", pa.interpolate_x(curve, 20.0), 0.5, 1e-12)
+if pa.interpolate_x(curve, 45.0) is not None or pa.interpolate_x(curve, 5.0) is not None:
+    fails.append("interpolate_x outside the curve gives None")
 
 # Tilt increments from two made-up walls.csv files.
 with tempfile.TemporaryDirectory() as d:

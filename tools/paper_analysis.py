@@ -63,6 +63,22 @@ def weighted_slope(xs, means, ses):
     return slope, math.sqrt(1.0 / sxx)
 
 
+def differ(m1, se1, m2, se2):
+    """The report's rule for two means from random packings: they differ when they lie more than
+    2 standard errors of their difference apart, sqrt(se1^2 + se2^2); otherwise a tie. Returns
+    (m1 - m2, its SE, True where they differ); no SE (one seed) never decides."""
+    se = math.hypot(se1, se2)
+    return m1 - m2, se, bool(math.isfinite(se) and abs(m1 - m2) > 2.0 * se)
+
+
+def interpolate_x(curve, y):
+    """x at which the curve [(x, y)] reaches y, piecewise linear; None outside the curve's range."""
+    for (x0, y0), (x1, y1) in zip(curve, curve[1:]):
+        if min(y0, y1) <= y <= max(y0, y1) and y1 != y0:
+            return x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+    return None
+
+
 def sd(values):
     """The per-seed scatter: sample standard deviation (nan below two values)."""
     values = [v for v in values if v is not None and math.isfinite(v)]

@@ -265,7 +265,9 @@ def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilt_
     L.append(f"From the settled box ({ts['particles']} discs poured in layers), the walls rotate counter-clockwise about the bottom centre "
              f"over {ts['duration_s']:g} s, then hold {ts['run_after_s']:g} s; pressures are averaged over the last {ts['window_s']:g} s. "
              f"{ts['seeds']} seed(s) per angle. The increment is tilted minus a run of the same procedure and seed with a 0-deg "
-             "tilt, so both are measured at the same time after settling; mean +- SE over the seeds. The left wall is the low wall.")
+             "tilt, so both are measured at the same time after settling; mean +- SE over the seeds. The left wall is the low wall. "
+             "Each seed's tilt runs begin where the layered static box of that seed ended its fill (`procedure.start_from`; "
+             "bit for bit the runs that fill themselves), so the fill is computed once per seed.")
     if "gravity" in tilt_stats:
         for deg, g in sorted(tilt_stats["gravity"].items()):
             w = tilt_stats["walls"].get(deg)
@@ -287,7 +289,7 @@ def write_page(out, results, main_stats, by_reading, sweeps, static_stats, tilt_
     L.extend(extra)
     L.append("\n## Where the time goes\n")
     L.append("Each experiment's runs, one core per run (the wall time each run's summary.json records); the report "
-             f"ran them {os.cpu_count()} at a time, longest first.\n")
+             f"ran them {os.cpu_count()} at a time, longest first. A tilt run's time excludes its fill, which its static run's includes.\n")
     L.append("| experiment | runs | core minutes | share |")
     L.append("| --- | --- | --- | --- |")
     times = results["core_seconds_by_experiment"]

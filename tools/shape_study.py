@@ -38,7 +38,7 @@ def families():
 def plan(quick):
     """Runs (name, scenario, --set), all families at one size: polygons cost about ten times a
     disc per step, so the study uses smaller heaps and boxes than the paper runs."""
-    seeds = [1] if quick else [1, 2]
+    seeds = [1] if quick else list(range(1, 7))  # 6 per family: enough to tell 2 deg apart (SE about 1.5 deg at 600 particles)
     n_repose, width, n_static = (200, "110 mm", 300) if quick else (600, "180 mm", 600)
     repose_size = [f"particles.count={n_repose}", f'container.width="{width}"', 'container.height="300 mm"']
     static_size = [f"particles.count={n_static}"]
@@ -50,15 +50,6 @@ def plan(quick):
         jobs.append({"name": f"shape_static_{fam}", "scenario": st, "sets": sets + static_size + ['output.color_by="force"'],
                      "exp": "shape_static", "family": fam})
     return jobs
-
-
-def interpolate_mlim(curve, angle):
-    """M_lim at which the disc curve [(M_lim, angle)] reaches `angle`, piecewise linear; None
-    outside the curve's range (then the family is stiffer or looser than any capped disc run)."""
-    for (m0, a0), (m1, a1) in zip(curve, curve[1:]):
-        if min(a0, a1) <= angle <= max(a0, a1) and a1 != a0:
-            return m0 + (angle - a0) * (m1 - m0) / (a1 - a0)
-    return None
 
 
 def analyse(R, jobs, repose_for_k0):
@@ -76,11 +67,23 @@ def analyse(R, jobs, repose_for_k0):
                     "force_balance": st["force_balance"]}
     curve = [(m, out["disc" if m == 0 else f"disc_cap_{m:g}"]["repose_angle_deg"]) for m in DISC_MLIMS]
     disc_speed = out["disc"]["particle_steps_per_s"]
-    for fam in out:
-        if fam.startswith("polygon"):
-            out[fam]["equivalent_mlim"] = interpolate_mlim(curve, out[fam]["repose_angle_deg"])
-            out[fam]["speed_ratio_to_disc"] = out[fam]["particle_steps_per_s"] / disc_speed
-    return out
+    polygons = [f for f in out if f.startswith("polygon")]
+    for fam in polygons:
+        d = out[fam]
+        m, se = d["repose_angle_deg"], d["repose_angle_se_deg"]
+        d["equivalent_mlim"] = pa.interpolate_x(curve, m)
+        # The polygon's own scatter carried through the disc curve: M_lim at mean -+ SE (None: off the curve).
+        d["equivalent_mlim_range"] = [pa.interpolate_x(curve, m - se), pa.interpolate_x(curve, m + se)] if math.isfinite(se) else None
+        d["speed_ratio_to_disc"] = d["particle_steps_per_s"] / disc_speed
+    # Every pair of polygon families, ordered by mean angle: differ (beyond 2 SE) or tie.
+    order = sorted(polygons, key=lambda f: -out[f]["repose_angle_deg"])
+    comparisons = []
+    for i, a in enumerate(order):
+        for b in order[i + 1:]:
+            diff, se, differs = pa.differ(out[a]["repose_angle_deg"], out[a]["repose_angle_se_deg"],
+                                          out[b]["repose_angle_deg"], out[b]["repose_angle_se_deg"])
+            comparisons.append({"higher": a, "lower": b, "difference_deg": diff, "se_deg": se, "differ": differs})
+    return {"families": out, "polygon_comparisons": comparisons, "seeds_per_family": len(out["disc"]["angles_deg"])}
 
 
 def _finite(x):
@@ -88,6 +91,7 @@ def _finite(x):
 
 
 def figure(out_dir, study):
+    study = study["families"]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ms = list(DISC_MLIMS)
     fams = ["disc" if m == 0 else f"disc_cap_{m:g}" for m in ms]
@@ -109,18 +113,30 @@ def figure(out_dir, study):
 
 
 def section(study, fmt):
+    fams, n = study["families"], study["seeds_per_family"]
     L = ["## 4. Shape study: polygons against capped discs\n",
          "The repose test and the static box with each particle family; polygons have the area of the disc they "
-         "replace (same size distribution) and no rotation cap. The equivalent M_lim is where the capped-disc "
-         "curve reaches the polygon family's repose angle (none: outside the curve). Speed: particle-steps/s over "
-         "the whole static run, one core.\n",
-         "| family | repose angle (deg) | DEM/Janssen bottom | equivalent M_lim (m g r) | particle-steps/s | speed / disc |",
-         "| --- | --- | --- | --- | --- | --- |"]
-    for fam, d in study.items():
-        eq = d.get("equivalent_mlim")
-        L.append(f"| {fam} | {fmt(d['repose_angle_deg'])} +- {fmt(d['repose_angle_se_deg'])} | {fmt(d['janssen_ratio_bottom'], 2)} | "
-                 f"{'-' if not fam.startswith('polygon') else ('outside the disc curve' if eq is None else fmt(eq, 2))} | "
-                 f"{d['particle_steps_per_s']:.3g} | {fmt(d.get('speed_ratio_to_disc', 1.0), 2)} |")
+         f"replace (same size distribution) and no rotation cap. Repose angles are mean +- SE over {n} seed(s) per "
+         "family. The equivalent M_lim is where the capped-disc curve reaches the polygon family's mean angle, and "
+         "in brackets where it reaches the mean -+ one SE (none: outside the curve). Speed: particle-steps/s over "
+         "the whole static run (seed 1), one core.\n",
+         "| family | repose angle (deg) | SD | DEM/Janssen bottom | equivalent M_lim (m g r) | particle-steps/s | speed / disc |",
+         "| --- | --- | --- | --- | --- | --- | --- |"]
+    mlim = lambda x: "none" if x is None else fmt(x, 2)
+    for fam, d in fams.items():
+        eq = "-"
+        if fam.startswith("polygon"):
+            rng = d["equivalent_mlim_range"]
+            eq = mlim(d["equivalent_mlim"]) + (f" [{mlim(rng[0])}, {mlim(rng[1])}]" if rng else "")
+        L.append(f"| {fam} | {fmt(d['repose_angle_deg'])} +- {fmt(d['repose_angle_se_deg'])} | {fmt(pa.sd(d['angles_deg']))} | "
+                 f"{fmt(d['janssen_ratio_bottom'], 2)} | {eq} | {d['particle_steps_per_s']:.3g} | {fmt(d.get('speed_ratio_to_disc', 1.0), 2)} |")
+    L.append("\nThe polygon families against each other, by the rule stated before the runs: two families differ when "
+             "their mean angles lie more than 2 SE of the difference apart (sqrt(SE1^2 + SE2^2)); otherwise a tie.\n")
+    L.append("| higher | lower | difference (deg) | SE | verdict |")
+    L.append("| --- | --- | --- | --- | --- |")
+    for c in study["polygon_comparisons"]:
+        L.append(f"| {c['higher']} | {c['lower']} | {fmt(c['difference_deg'])} | {fmt(c['se_deg'])} | "
+                 f"{'differ' if c['differ'] else ('tie' if math.isfinite(c['se_deg']) else 'undecided (one seed)')} |")
     L.append("\n![shapes](fig_shapes_repose_vs_mlim.png)\n")
     L.append("Hexagons and irregular polygons after discharge and settled in the box:\n")
     L.append("![hex repose](fig_shapes_repose_polygon_6.png) ![irregular repose](fig_shapes_repose_polygon_irregular.png)\n")

@@ -62,7 +62,7 @@ std::string openCheckpoint(const std::string& file, const CheckpointStamp& expec
     if (h.format != kCheckpointFormat)
         throw refuse(fmt::format("checkpoint format {}, this build reads format {}", h.format, kCheckpointFormat));
     if (h.layout != expect.layout) throw refuse("checkpoint written by a build with another data layout");
-    if (h.scenario_hash != expect.scenario_hash)
+    if (expect.scenario_hash != 0 && h.scenario_hash != expect.scenario_hash)
         throw refuse(fmt::format("checkpoint of another scenario (hash {:016x}; the scenario.toml beside it hashes to "
                                  "{:016x}: was it edited?)", h.scenario_hash, expect.scenario_hash));
     const uint64_t have = file.size() - sizeof h;

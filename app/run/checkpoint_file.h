@@ -19,7 +19,8 @@ uint64_t fnv1a64(std::string_view bytes);
 
 struct CheckpointStamp {
     uint64_t layout = 0;        ///< fingerprint of the structs saved as raw bytes
-    uint64_t scenario_hash = 0; ///< fnv1a64 of the scenario as run, every default filled in
+    uint64_t scenario_hash = 0; ///< fnv1a64 of the scenario as run, every default filled in (0 expected: not checked,
+                                ///< the caller compares the payload's own copy, as fill_state.bin's reader does)
 };
 
 /// Header + payload, as written to checkpoint.bin.

@@ -58,7 +58,9 @@ std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n)
 {
     const double settle = expectedSettleS(s.procedure);
     std::vector<ForecastPhase> out;
-    if (s.fill.method == FillMethod::layers) {
+    if (!s.procedure.start_from.empty()) {
+        // Begins where another run's fill ended (fill_state.bin): no fill to price.
+    } else if (s.fill.method == FillMethod::layers) {
         const int layers = std::min(s.fill.layers, n);
         for (int k = 1; k <= layers; ++k) out.push_back({"settle layer " + std::to_string(k), settle, double(n) * k / layers});
     } else if (s.fill.method == FillMethod::pour) {

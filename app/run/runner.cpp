@@ -98,7 +98,8 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
         std::filesystem::create_directories(opt_.out_dir, ec);
         if (ec) throw InputError(fmt::format("--out {}: cannot create the run folder ({})", opt_.out_dir, ec.message()));
         writePage(); // to watch the frames come in (reload), before run.js is written at the end
-        sampleSeries();
+        if (sc_.procedure.start_from.empty()) sampleSeries();  // else the fill's rows come with its state
+        else startFromFill();
         if (sc_.motion.active && !opt_.quiet) {
             const nlohmann::json m = motionScales(sc_.motion);
             fmt::print(stderr, "motion ({} frame, scale {:.6g}): full scale {}, model scale {}\n", nameOf(sc_.motion.frame),
@@ -164,6 +165,12 @@ void Runner::stepOnce()
         clock_.next_check_s += sc_.procedure.settle_check_s;
         phaseLogic();
     }
+    outputsDue(t);
+}
+
+void Runner::outputsDue(double t)
+{
+    const double half = 0.5 * world_->timeStep();
     if (sc_.output.frame_every_s > 0 && t >= clock_.next_frame_s - half) writeFrame();
     if (sc_.output.checkpoint_every_s > 0 && t >= clock_.next_checkpoint_s - half) {
         if (clock_.next_checkpoint_s > 0) writeCheckpoint();
@@ -201,9 +208,8 @@ void Runner::phaseLogic()
         } else {
             clock_.t0_s = t;
             clock_.after_fill = cargoNow(fill_profile_);
-            applyEvents(t);
-            if (history_) history_->start(t);
-            clock_.phase = Phase::main;
+            if (sc_.output.fill_state) writeFillState();
+            beginMain(t);
         }
         return;
     case Phase::main:
@@ -221,6 +227,13 @@ void Runner::phaseLogic()
     case Phase::done:
         return;
     }
+}
+
+void Runner::beginMain(double t)
+{
+    applyEvents(t);
+    if (history_) history_->start(t);
+    clock_.phase = Phase::main;
 }
 
 void Runner::startMeasure()

@@ -75,6 +75,10 @@ private:
     Runner(ScenarioDef scenario, RunOptions opt, bool fresh);
     void stepOnce();
     void phaseLogic();
+    /// The fill has settled at t: the events from t, the pressure history, the main phase.
+    void beginMain(double t);
+    /// The frame and the checkpoint a step at time t is due to write.
+    void outputsDue(double t);
     bool settledNow() const;
     bool settlePhaseOver();
     void applyEvents(double t0);
@@ -115,6 +119,10 @@ private:
     void writePage() const;
     void writeCheckpoint() const;
     void readCheckpoint();
+    /// fill_state.bin in the run folder (run/fill_state.h), at the end of the fill.
+    void writeFillState() const;
+    /// Instead of filling: the state procedure.start_from names, then beginMain at its t0.
+    void startFromFill();
     /// Writes the run's files; returns the scenario's expectations checked against the results.
     std::vector<ExpectOutcome> writeResults() const;
     void progress(bool force);
@@ -144,6 +152,8 @@ const char* phaseName(Phase p);
 /// What checkpoints of `sc` are sealed with: the layout of the structs saved as raw bytes, and
 /// the hash of the scenario as run (every default filled in).
 CheckpointStamp checkpointStamp(const ScenarioDef& sc);
+/// The layout part of it (fill_state.bin's header carries it too).
+uint64_t checkpointLayout();
 
 /// The layer of all_sites that comes in as number k of n (k = 0 first).
 Particles layerOf(const Particles& all_sites, int k, int n);

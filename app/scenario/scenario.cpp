@@ -317,6 +317,14 @@ void readProcedure(Section s, ProcedureDef& p, const ScenarioDef& sc)
     p.settle_max_s = s.quantity("settle_max", Dim::time, p.settle_max_s, 0, 1e6, ">= 0 s");
     p.run_after_s = s.quantity("run_after", Dim::time, p.run_after_s, 0, 1e6, ">= 0 s");
     p.end = s.choiceOf("end", p.end);
+    p.start_from = s.text("start_from", "");
+    if (!p.start_from.empty()) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(p.start_from, ec)) p.start_from = (std::filesystem::path(p.start_from) / kFillStateFile).string();
+        if (!std::filesystem::is_regular_file(p.start_from, ec))
+            s.fail("start_from", fmt::format("{}: no such file (a run with output.fill_state = true writes {} into its folder "
+                                             "when its fill has settled)", p.start_from, kFillStateFile));
+    }
     for (Section e : s.sections("events")) {
         EventDef ev;
         const std::string type = e.choice("type", "", {"remove_wall", "tilt", "trim"});
@@ -369,6 +377,7 @@ void readOutput(Section s, OutputDef& o)
     o.surface_bin_m = s.quantity("surface_bin", Dim::length, 0, 0, 1e3, ">= 0 mm (0: two largest diameters)");
     o.energy = s.flag("energy", o.energy);
     o.max_disk_bytes = 1e6 * s.number("max_disk_mb", o.max_disk_bytes / 1e6, 1e-3, 1e9, "0.001 to 1e9 MB");
+    o.fill_state = s.flag("fill_state", o.fill_state);
     s.finish();
 }
 
@@ -428,19 +437,22 @@ void checkBody(ScenarioDef& sc, const Section& contact, const Section& sensors)
     }
 }
 
-/// motion.file, relative to the file it is written in (or, from --set, to the working folder),
-/// made absolute, so that the run folder's scenario.toml (resume) names the same file.
-void absoluteMotionFile(toml::table& root, const Origins& origins)
+/// The keys that name files (motion.file, procedure.start_from), relative to the file they are
+/// written in (or, from --set, to the working folder), made absolute, so that the run folder's
+/// scenario.toml (resume) names the same files.
+void absolutePaths(toml::table& root, const Origins& origins)
 {
-    toml::node* n = root.at_path("motion.file").node();
-    if (!n || !n->is_string()) return;
-    std::string& file = n->as_string()->get();
-    if (std::filesystem::path(file).is_absolute()) return;
-    const auto it = origins.where.find("motion.file");  // "path:line" or "path (--set)"
-    std::filesystem::path dir;
-    if (it != origins.where.end() && !Origins::isSetPlace(it->second))
-        dir = std::filesystem::path(it->second.substr(0, it->second.rfind(':'))).parent_path();
-    file = std::filesystem::absolute(dir / file).lexically_normal().string();
+    for (const char* key : {"motion.file", "procedure.start_from"}) {
+        toml::node* n = root.at_path(key).node();
+        if (!n || !n->is_string() || n->as_string()->get().empty()) continue;
+        std::string& file = n->as_string()->get();
+        if (std::filesystem::path(file).is_absolute()) continue;
+        const auto it = origins.where.find(key);  // "path:line" or "path (--set)"
+        std::filesystem::path dir;
+        if (it != origins.where.end() && !Origins::isSetPlace(it->second))
+            dir = std::filesystem::path(it->second.substr(0, it->second.rfind(':'))).parent_path();
+        file = std::filesystem::absolute(dir / file).lexically_normal().string();
+    }
 }
 
 /// The merged table as TOML, less the keys the reader passed over (a base's, or the file's own
@@ -468,7 +480,7 @@ ScenarioDef loadScenario(const std::string& path, const std::vector<std::string>
     origins->file = path;
     toml::table root = parseWithBase(path, 0, *origins);
     for (const std::string& kv : overrides) applyOverride(root, path, kv, *origins);
-    absoluteMotionFile(root, *origins);
+    absolutePaths(root, *origins);
     ScenarioDef sc;
     sc.file = path;
     Section top(&root, "", origins);

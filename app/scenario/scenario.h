@@ -92,6 +92,9 @@ struct EventDef {
 /// The TOML name of an event's type (in the variant's order).
 inline const char* eventTypeName(const EventDef& e) { return std::array{"remove_wall", "tilt", "trim"}[e.what.index()]; }
 
+/// The file a run with output.fill_state = true writes into its folder (procedure.start_from).
+inline constexpr const char* kFillStateFile = "fill_state.bin";
+
 struct ProcedureDef {
     double settle_energy_j_m = 1e-9; ///< settled when kinetic energy per particle is below this
     double settle_check_s = 0.01;    ///< how often the criterion is checked (simulated time)
@@ -100,6 +103,9 @@ struct ProcedureDef {
     std::vector<EventDef> events;
     double run_after_s = 0.5;        ///< after the last event ends
     ProcedureEnd end = ProcedureEnd::time;
+    /// A fill_state.bin (or the run folder that holds one), absolute: the run begins where that
+    /// fill ended instead of filling (run/fill_state.h); empty: fill as usual.
+    std::string start_from;
 };
 
 struct SensorsDef {
@@ -118,6 +124,7 @@ struct OutputDef {
     double surface_bin_m = 0;        ///< surface profile bin width; 0: two largest diameters
     bool energy = false;             ///< keep the energy balance (WorldDef::energy_balance); it costs about a third of the speed
     double max_disk_bytes = 2e9;     ///< frames and series estimated above this are refused up front (run/limits.h)
+    bool fill_state = false;         ///< write fill_state.bin when the fill has settled, for procedure.start_from
 };
 
 /// [rules]: the class rules' dry-bulk pressure written beside the DEM's (app/rules/dry_bulk.h).

@@ -1,0 +1,77 @@
+// The runner's side of fill_state.bin (run/fill_state.h): the header of checkpoint.bin (format,
+// layout, checksum), then the fill's stamp, the clock, the World, the series so far and the
+// surface the fill left. Written whole or not at all, like a checkpoint.
+#include <filesystem>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <fstream>
+#include <sstream>
+
+#include "atomic_file.h"
+#include "errors.h"
+#include "run/checkpoint_file.h"
+#include "run/fill_state.h"
+#include "run/payload_io.h"
+#include "run/runner.h"
+#include "world_state.h"
+
+namespace oh {
+namespace {
+
+std::string joined(const std::vector<std::string>& columns) { return fmt::format("{}", fmt::join(columns, ",")); }
+
+} // namespace
+
+void Runner::writeFillState() const
+{
+    const std::string stamp = fillStamp(sc_).dump();
+    std::ostringstream out;
+    putString(out, stamp);
+    putRaw(out, clock_);
+    writeWorldState(out, *world_);
+    putString(out, joined(series_.columns()));
+    putString(out, series_.rows());
+    putRaw(out, uint64_t(series_.rowCount()));
+    putProfile(out, fill_profile_);
+    writeFileAtomically((std::filesystem::path(opt_.out_dir) / kFillStateFile).string(),
+                        sealCheckpoint(out.str(), {checkpointLayout(), fnv1a64(stamp)}));
+}
+
+void Runner::startFromFill()
+{
+    const std::string& path = sc_.procedure.start_from;
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(fmt::format("{}: procedure.start_from: cannot read {}", sc_.file, path));
+    std::ostringstream bytes;
+    bytes << file.rdbuf();
+    // The scenario is compared key by key below, so that a mismatch is named.
+    const std::string payload = openCheckpoint(bytes.str(), {checkpointLayout(), 0}, path);
+    PayloadReader r{std::istringstream(payload), path, payload.size()};
+    const std::string diff = differences(nlohmann::json::parse(r.getString()), fillStamp(sc_));
+    if (!diff.empty()) {
+        std::vector<std::string> free;
+        for (const char* const* k = kAfterFillKeys; *k; ++k) free.push_back(std::string(*k + 1));
+        for (std::string& k : free) std::replace(k.begin(), k.end(), '/', '.');
+        throw InputError(fmt::format("{}: procedure.start_from: {} holds the fill of another scenario ({}); only the keys "
+                                     "that act after the fill may differ (named as in summary.json's scenario): {}", sc_.file, path, diff, fmt::join(free, ", ")));
+    }
+    clock_ = r.get<RunClock>();
+    if (clock_.phase != Phase::fill || std::isnan(clock_.t0_s)) throw InputError(fmt::format("{}: not a fill state", path));
+    readWorldState(r.in, *world_, path);
+    const std::string columns = r.getString();
+    std::string rows = r.getString();
+    const uint64_t count = r.get<uint64_t>();
+    // The fill's rows when this run's series has the same columns; else the series begins after the fill.
+    if (columns == joined(series_.columns())) series_.restoreRows(std::move(rows), count);
+    fill_profile_ = getProfile(r);
+    if (r.left() != 0) throw InputError(fmt::format("{}: fill state has bytes left over", path));
+    // This run's own cost from here on; the fill's is in the summary of the run that made it.
+    clock_.wall_seconds = clock_.cpu_seconds = clock_.particle_steps = 0;
+    clock_.steps_run = 0;
+    clock_.frames = 0;
+    clock_.forecast_s = opt_.forecast_s;
+    beginMain(clock_.t0_s);
+    outputsDue(clock_.t0_s);  // what the filling run wrote in the step its fill ended
+}
+
+} // namespace oh

@@ -1,0 +1,129 @@
+// procedure.start_from: a run that begins from another run's fill_state.bin goes on bit for bit
+// as the run that filled and went on, though the two scenarios differ after the fill (a static
+// run's fill, a tilt run's events); a fill of another scenario is refused naming the key.
+#include <doctest/doctest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <sstream>
+
+#include "errors.h"
+#include "run/runner.h"
+#include "scenario/scenario.h"
+#include "small_box.h"
+
+using namespace oh;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir(const char* name)
+{
+    const fs::path d = fs::temp_directory_path() / fmt::format("{}_{}", name, getpid());
+    fs::remove_all(d);
+    return d;
+}
+
+// The small box filled in two layers, then (for the tilt runs) tilted 5 deg by its walls.
+// No [[expect]]: the small box's are for the upright box.
+const std::vector<std::string> kLayers = {"particles.fill=\"layers\"", "particles.layers=2", "expect=[]"};
+const std::string kTilt = R"(procedure.events=[{type="tilt", angle="5 deg", duration="0.1 s", method="walls"}])";
+
+std::vector<std::string> with(std::vector<std::string> sets, const std::vector<std::string>& more)
+{
+    sets.insert(sets.end(), more.begin(), more.end());
+    return sets;
+}
+
+int run(const fs::path& dir, const std::vector<std::string>& sets)
+{
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    opt.quiet = true;
+    return Runner(loadScenario(kSmallBox, sets), opt).run();
+}
+
+nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+
+/// The static run that leaves its fill behind (once per test process).
+const fs::path& staticFill()
+{
+    static const fs::path dir = [] {
+        const fs::path d = freshDir("orehold_fill_static");
+        REQUIRE(run(d, with(kLayers, {"output.fill_state=true"})) == 0);
+        REQUIRE(fs::exists(d / kFillStateFile));
+        return d;
+    }();
+    return dir;
+}
+
+std::string startFrom(const fs::path& dir) { return fmt::format("procedure.start_from=\"{}\"", dir.string()); }
+
+/// The InputError's message of a tilt run started from the static fill with `sets`, or "ran".
+std::string refusal(const std::vector<std::string>& sets)
+{
+    try {
+        run(freshDir("orehold_fill_refused"), with(with(kLayers, {kTilt, startFrom(staticFill())}), sets));
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "ran";
+}
+
+} // namespace
+
+TEST_CASE("fill state: a tilt begun from a static run's fill is bit for bit the tilt run that filled itself")
+{
+    const fs::path whole = freshDir("orehold_fill_whole"), from = freshDir("orehold_fill_from");
+    REQUIRE(run(whole, with(kLayers, {kTilt})) == 0);
+    REQUIRE(run(from, with(kLayers, {kTilt, startFrom(staticFill())})) == 0);
+    for (const char* f : {"particles.csv", "walls.csv", "series.csv", "surface.csv"})
+        CHECK_MESSAGE(slurp(whole / f) == slurp(from / f), f);
+    const nlohmann::json w = summary(whole), s = summary(from);
+    CHECK(w["results"] == s["results"]);
+    // Its own steps only: those after the fill (the fill's are in the static run's summary).
+    const double dt = w["timings"]["simulated_s"].get<double>() / w["timings"]["steps"].get<double>();
+    const double after_fill = (w["timings"]["simulated_s"].get<double>() - w["timings"]["events_start_s"].get<double>()) / dt;
+    CHECK(std::abs(s["timings"]["steps"].get<double>() - after_fill) <= 1.0);
+    CHECK(s["timings"]["steps"].get<double>() < 0.8 * w["timings"]["steps"].get<double>());
+}
+
+TEST_CASE("fill state: with other series columns the run still matches, its series beginning after the fill")
+{
+    const fs::path whole = freshDir("orehold_fill_whole_shift"), from = freshDir("orehold_fill_from_shift");
+    REQUIRE(run(whole, with(kLayers, {kTilt, "shift.detect=true"})) == 0);
+    REQUIRE(run(from, with(kLayers, {kTilt, "shift.detect=true", startFrom(staticFill())})) == 0);
+    CHECK(slurp(whole / "walls.csv") == slurp(from / "walls.csv"));
+    const std::string series = slurp(from / "series.csv");
+    const std::string whole_series = slurp(whole / "series.csv");
+    REQUIRE(series.size() < whole_series.size());
+    // Every row it has is the whole run's row at the same time (its tail).
+    CHECK(whole_series.compare(whole_series.size() - (series.size() - series.find('\n') - 1), std::string::npos,
+                               series.substr(series.find('\n') + 1)) == 0);
+}
+
+TEST_CASE("fill state: a fill of another scenario is refused, naming the key that differs")
+{
+    const std::string count = refusal({"particles.count=150"});
+    CHECK_MESSAGE(count.find("particles.count: 200 in the fill, 150 here") != std::string::npos, count);
+    CHECK_MESSAGE(count.find("only the keys that act after the fill may differ") != std::string::npos, count);
+    const std::string seed = refusal({"seed=4"});
+    CHECK_MESSAGE(seed.find("seed: 3 in the fill, 4 here") != std::string::npos, seed);
+    const std::string friction = refusal({"contact.friction_particle=\"20 deg\""});
+    CHECK_MESSAGE(friction.find("contact.friction_particle") != std::string::npos, friction);
+    // After the fill anything goes: another window, another title, no pictures.
+    CHECK(refusal({"sensors.window=\"0.02 s\"", "title=\"another\"", "output.vtk=false"}) == "ran");
+}
+
+TEST_CASE("fill state: a missing file is refused when the scenario is read, naming the key")
+{
+    std::string msg;
+    try {
+        loadScenario(kSmallBox, {"procedure.start_from=\"/nonexistent/run\""});
+    } catch (const InputError& e) {
+        msg = e.what();
+    }
+    CHECK_MESSAGE(msg.find("procedure.start_from") != std::string::npos, msg);
+    CHECK_MESSAGE(msg.find("/nonexistent/run: no such file") != std::string::npos, msg);
+}
