@@ -6,9 +6,11 @@
 
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <sstream>
 
 #include "errors.h"
+#include "run/forecast.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
 #include "small_box.h"
@@ -26,8 +28,10 @@ fs::path freshDir(const char* name)
 }
 
 // The small box filled in two layers, then (for the tilt runs) tilted 5 deg by its walls.
-// No [[expect]]: the small box's are for the upright box.
-const std::vector<std::string> kLayers = {"particles.fill=\"layers\"", "particles.layers=2", "expect=[]"};
+// No [[expect]]: the small box's are for the upright box. A frame at every settle check, so that
+// one falls on the step the fill ends.
+const std::vector<std::string> kLayers = {"particles.fill=\"layers\"", "particles.layers=2", "expect=[]",
+                                          "output.frame_every=\"0.01 s\""};
 const std::string kTilt = R"(procedure.events=[{type="tilt", angle="5 deg", duration="0.1 s", method="walls"}])";
 
 std::vector<std::string> with(std::vector<std::string> sets, const std::vector<std::string>& more)
@@ -45,6 +49,16 @@ int run(const fs::path& dir, const std::vector<std::string>& sets)
 }
 
 nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+
+/// The times of the frames in particles.pvd.
+std::vector<double> frameTimes(const fs::path& dir)
+{
+    std::vector<double> t;
+    const std::string pvd = slurp(dir / "particles.pvd");
+    for (size_t at = pvd.find("timestep=\""); at != std::string::npos; at = pvd.find("timestep=\"", at + 1))
+        t.push_back(std::stod(pvd.substr(at + 10)));
+    return t;
+}
 
 /// The static run that leaves its fill behind (once per test process).
 const fs::path& staticFill()
@@ -87,6 +101,14 @@ TEST_CASE("fill state: a tilt begun from a static run's fill is bit for bit the 
     const double after_fill = (w["timings"]["simulated_s"].get<double>() - w["timings"]["events_start_s"].get<double>()) / dt;
     CHECK(std::abs(s["timings"]["steps"].get<double>() - after_fill) <= 1.0);
     CHECK(s["timings"]["steps"].get<double>() < 0.8 * w["timings"]["steps"].get<double>());
+    // Its frames are the whole run's from the fill's end on, that step's included.
+    const double t0 = w["timings"]["events_start_s"].get<double>();
+    std::vector<double> later;
+    for (double t : frameTimes(whole))
+        if (t >= t0 - 1e-9) later.push_back(t);
+    CHECK(frameTimes(from) == later);
+    REQUIRE(!later.empty());
+    CHECK(std::abs(later.front() - t0) < 1e-9);
 }
 
 TEST_CASE("fill state: with other series columns the run still matches, its series beginning after the fill")
@@ -126,4 +148,18 @@ TEST_CASE("fill state: a missing file is refused when the scenario is read, nami
     }
     CHECK_MESSAGE(msg.find("procedure.start_from") != std::string::npos, msg);
     CHECK_MESSAGE(msg.find("/nonexistent/run: no such file") != std::string::npos, msg);
+}
+
+TEST_CASE("fill state: start_from written in a scenario file is relative to that file; its forecast prices no fill")
+{
+    const fs::path dir = freshDir("orehold_fill_relative");
+    fs::create_directories(dir / "static");
+    fs::copy_file(staticFill() / kFillStateFile, dir / "static" / kFillStateFile);
+    std::ofstream(dir / "tilt.toml") << fmt::format("base = \"{}\"\n[procedure]\nstart_from = \"static\"\n", kSmallBox);
+    const ScenarioDef sc = loadScenario((dir / "tilt.toml").string(), with(kLayers, {kTilt}));
+    CHECK(sc.procedure.start_from == (dir / "static" / kFillStateFile).string());
+    const std::vector<ForecastPhase> phases = forecastPhases(sc, 200);
+    REQUIRE(!phases.empty());
+    CHECK(phases.front().name == "events");
+    CHECK(forecastPhases(loadScenario(kSmallBox, kLayers), 200).front().name == "settle layer 1");
 }
