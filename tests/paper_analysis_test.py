@@ -75,6 +75,15 @@ with tempfile.TemporaryDirectory() as d:
     if len(inc["low_wall"]) != 3:
         fails.append(f"side bins below the surface: {len(inc['low_wall'])} (want 3)")
 
+# The mean profile over seeds: a bin only one seed has counts that seed alone.
+prof = pa.mean_profile([[(0.05, 1.0), (0.15, 2.0)], [(0.05, 3.0)]])
+if [(round(c, 9), n) for c, _, _, n in prof] != [(0.05, 2), (0.15, 1)]:
+    fails.append(f"mean_profile bins and counts: {prof}")
+near("mean profile's mean", prof[0][1], 2.0, 1e-12)
+near("mean profile's SE", prof[0][2], 1.0, 1e-12)
+if not math.isnan(prof[1][2]):
+    fails.append("a bin of one seed has no SE")
+
 if fails:
     print("\n".join("FAIL: " + f for f in fails))
     sys.exit(1)

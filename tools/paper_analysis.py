@@ -172,6 +172,16 @@ def static_analysis(run, repose_deg):
     }
 
 
+def mean_profile(profiles):
+    """Per bin over the seeds: [(centre, mean, SE, n)] from each seed's [(centre, value)]; a bin
+    counts the seeds that have it (a side bin can lie below one seed's surface, above another's)."""
+    by_bin = {}
+    for rows in profiles:
+        for centre, value in rows:
+            by_bin.setdefault(round(centre, 9), []).append(value)
+    return [(c, *mean_se(v), len(v)) for c, v in sorted(by_bin.items())]
+
+
 def tilt_increments(tilted_run, upright_run, surface_h):
     """Tilted minus upright pressure (kPa) per bin on the low (left), high (right) wall and the
     bottom, and their means over the bins below the surface."""

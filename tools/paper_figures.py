@@ -8,6 +8,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import paper_analysis as pa  # noqa: E402
+
 
 def moving_average(values, n=3):
     """The paper smooths its binned forces by a moving average; n bins, centred."""
@@ -102,24 +104,27 @@ def fig8(out, static_stats):
 
 
 def fig9(out, tilts):
+    """tilts: {method: {deg: [each seed's increments]}}; per bin the mean over the seeds, +- SE."""
     for method, by_deg in tilts.items():
         fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-        for deg, inc in sorted(by_deg.items(), key=lambda kv: int(kv[0])):
+        n = 0
+        for deg, incs in sorted(by_deg.items(), key=lambda kv: int(kv[0])):
+            n = len(incs)
             for ax, key in zip(axes, ("low_wall", "high_wall", "bottom")):
-                rows = inc[key]
+                rows = pa.mean_profile([inc[key] for inc in incs])
                 pos = [r[0] * 1e3 for r in rows]
-                dp = moving_average([r[1] for r in rows])
+                dp, se = [r[1] for r in rows], [r[2] if math.isfinite(r[2]) else 0.0 for r in rows]
                 if key == "bottom":
-                    ax.plot(pos, dp, "-o", ms=3, label=f"{deg} deg")
+                    ax.errorbar(pos, dp, yerr=se, fmt="-o", ms=3, capsize=2, label=f"{deg} deg")
                 else:
-                    ax.plot(dp, pos, "-o", ms=3, label=f"{deg} deg")
+                    ax.errorbar(dp, pos, xerr=se, fmt="-o", ms=3, capsize=2, label=f"{deg} deg")
         for ax, title in zip(axes, ("low (left) wall", "high (right) wall", "bottom")):
             ax.set_title(f"pressure increment, {title}")
             ax.axvline(0, color="k", lw=0.5) if title != "bottom" else ax.axhline(0, color="k", lw=0.5)
         axes[0].set_xlabel("kPa"), axes[1].set_xlabel("kPa"), axes[2].set_ylabel("kPa")
         axes[0].set_ylabel("height above the bottom (mm)")
         axes[2].set_xlabel("x along the bottom (mm)")
-        fig.suptitle(f"tilted by rotating the {method}")
+        fig.suptitle(f"tilted by rotating the {method}: per bin mean +- SE over {n} seed(s)")
         finish(fig, axes, os.path.join(out, f"fig9_tilt_increments_{method}.png"))
 
 
