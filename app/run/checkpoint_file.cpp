@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <fmt/format.h>
+#include <fstream>
+#include <sstream>
 
 #include "errors.h"
 
@@ -72,6 +74,15 @@ std::string openCheckpoint(const std::string& file, const CheckpointStamp& expec
     std::string payload = file.substr(sizeof h);
     if (fnv1a64(payload) != h.checksum) throw refuse("corrupt checkpoint (checksum mismatch)");
     return payload;
+}
+
+std::string openCheckpointFile(const std::string& path, const CheckpointStamp& expect, const std::string& missing)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError(missing);
+    std::ostringstream bytes;
+    bytes << file.rdbuf();
+    return openCheckpoint(bytes.str(), expect, path);
 }
 
 } // namespace oh

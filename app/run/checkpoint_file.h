@@ -30,4 +30,7 @@ std::string sealCheckpoint(const std::string& payload, const CheckpointStamp& st
 /// Throws InputError naming `source` and what is wrong.
 std::string openCheckpoint(const std::string& file, const CheckpointStamp& expect, const std::string& source);
 
+/// openCheckpoint of the file at `path`; InputError(`missing`) when it cannot be read.
+std::string openCheckpointFile(const std::string& path, const CheckpointStamp& expect, const std::string& missing);
+
 } // namespace oh

@@ -3,7 +3,6 @@
 // that makes `resume` refuse a truncated or corrupt file, another format or another scenario.
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <sstream>
 
 #include "atomic_file.h"
@@ -38,16 +37,14 @@ CheckpointStamp checkpointStamp(const ScenarioDef& sc)
 void Runner::writeCheckpoint() const
 {
     std::ostringstream out;
-    out.write(reinterpret_cast<const char*>(&clock_), sizeof clock_);
+    putRaw(out, clock_);
     writeWorldState(out, *world_);
     sensors_->save(out);
     putString(out, series_.rows());
-    const uint64_t rows = series_.rowCount();
-    out.write(reinterpret_cast<const char*>(&rows), sizeof rows);
-    const uint64_t frames = frame_files_.size();
-    out.write(reinterpret_cast<const char*>(&frames), sizeof frames);
+    putRaw(out, uint64_t(series_.rowCount()));
+    putRaw(out, uint64_t(frame_files_.size()));
     for (const auto& [t, name] : frame_files_) {
-        out.write(reinterpret_cast<const char*>(&t), sizeof t);
+        putRaw(out, t);
         putString(out, name);
     }
     putProfile(out, fill_profile_);
@@ -59,11 +56,7 @@ void Runner::writeCheckpoint() const
 void Runner::readCheckpoint()
 {
     const std::string path = checkpointPath(opt_.out_dir);
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw InputError(fmt::format("{}: no checkpoint to resume from", path));
-    std::ostringstream bytes;
-    bytes << file.rdbuf();
-    const std::string payload = openCheckpoint(bytes.str(), checkpointStamp(sc_), path);
+    const std::string payload = openCheckpointFile(path, checkpointStamp(sc_), fmt::format("{}: no checkpoint to resume from", path));
     PayloadReader r{std::istringstream(payload), path, payload.size()};
     clock_ = r.get<RunClock>();
     if (int32_t(clock_.phase) < 0 || clock_.phase > Phase::done) throw InputError(fmt::format("{}: bad run phase", path));

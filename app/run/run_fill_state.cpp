@@ -1,10 +1,10 @@
 // The runner's side of fill_state.bin (run/fill_state.h): the header of checkpoint.bin (format,
 // layout, checksum), then the fill's stamp, the clock, the World, the series so far and the
 // surface the fill left. Written whole or not at all, like a checkpoint.
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <fstream>
 #include <sstream>
 
 #include "atomic_file.h"
@@ -40,12 +40,9 @@ void Runner::writeFillState() const
 void Runner::startFromFill()
 {
     const std::string& path = sc_.procedure.start_from;
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw InputError(fmt::format("{}: procedure.start_from: cannot read {}", sc_.file, path));
-    std::ostringstream bytes;
-    bytes << file.rdbuf();
     // The scenario is compared key by key below, so that a mismatch is named.
-    const std::string payload = openCheckpoint(bytes.str(), {checkpointLayout(), 0}, path);
+    const std::string payload = openCheckpointFile(path, {checkpointLayout(), 0},
+                                                   fmt::format("{}: procedure.start_from: cannot read {}", sc_.file, path));
     PayloadReader r{std::istringstream(payload), path, payload.size()};
     const std::string diff = differences(nlohmann::json::parse(r.getString()), fillStamp(sc_));
     if (!diff.empty()) {
