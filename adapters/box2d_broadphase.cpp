@@ -1,6 +1,7 @@
 #include "box2d_broadphase.h"
 
 #include <algorithm>
+#include <cstring>
 #include <box2d/b2_common.h>
 #include <box2d/b2_dynamic_tree.h>
 
@@ -44,6 +45,28 @@ inline bool leavesFat(const b2AABB& tree, double scale, const Vec2& lo, const Ve
     return !huge.Contains(tree);
 }
 
+using Lanes = float __attribute__((vector_size(16)));
+using Doubles = double __attribute__((vector_size(32)));  // four lanes, converted to Lanes
+
+/// leavesFat on a FatBox, lane by lane: the same float operations, the upper corner's negated
+/// (IEEE rounding is symmetric in sign, so they give the same numbers negated; a zero may change
+/// sign, which no comparison sees). No branch, and two or four lanes per operation.
+inline bool leavesFatBox(const Lanes& tree, double scale, const Vec2& pos, double radius, const Vec2& displacement)
+{
+    const Lanes flip = {1, 1, -1, -1};
+    // toBox2d's corners, pos -+ r, and the displacement, scaled in double and rounded to float.
+    const Doubles corners = (Doubles{pos.x(), pos.y(), pos.x(), pos.y()} + Doubles{-radius, -radius, radius, radius}) * scale;
+    const Lanes aabb = __builtin_convertvector(corners, Lanes) * flip;
+    const Doubles moves = Doubles{displacement.x(), displacement.y(), displacement.x(), displacement.y()} * scale;
+    const Lanes d = __builtin_convertvector(moves, Lanes) * (b2_aabbMultiplier * flip);
+    // std::min(d, 0.0f) on the lower lanes, -std::max(d, 0.0f) on the upper ones (NaN kept).
+    const Lanes zero = {0, 0, 0, 0};
+    const Lanes fat = (aabb - b2_aabbExtension) + (d > zero ? zero : d);
+    const Lanes huge = fat - 4.0f * b2_aabbExtension;
+    const auto inside = (tree <= aabb) & (huge <= tree);  // tree.Contains(aabb) && huge.Contains(tree)
+    return !(inside[0] & inside[1] & inside[2] & inside[3]);
+}
+
 } // namespace
 
 struct Box2dBroadphase::Tree : b2DynamicTree {};
@@ -57,13 +80,21 @@ void Box2dBroadphase::clear()
 {
     tree_ = std::make_unique<Tree>();
     body_.clear();
+    fat_.clear();
+}
+
+void Box2dBroadphase::keepFatBox(int proxy)
+{
+    const b2AABB& box = tree_->GetFatAABB(proxy);
+    fat_[size_t(proxy)] = FatBox{{box.lowerBound.x, box.lowerBound.y, -box.upperBound.x, -box.upperBound.y}};
 }
 
 int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
 {
     const int proxy = tree_->CreateProxy(toBox2d(scale_, lo, hi), nullptr);
-    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1);
+    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1), fat_.resize(size_t(proxy) + 1);
     body_[size_t(proxy)] = body;
+    keepFatBox(proxy);
     return proxy;
 }
 
@@ -71,7 +102,9 @@ bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2
 {
     const b2Vec2 d(static_cast<float>(displacement.x() * scale_),
                    static_cast<float>(displacement.y() * scale_));
-    return tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
+    const bool moved = tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
+    if (moved) keepFatBox(proxy);
+    return moved;
 }
 
 bool Box2dBroadphase::leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const
@@ -82,10 +115,14 @@ bool Box2dBroadphase::leaves(int proxy, const Vec2& lo, const Vec2& hi, const Ve
 bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy, const Vec2* pos, const double* radius,
                                      const Vec2* vel, double dt, uint8_t* moved) const
 {
+    // Locals: the byte store into moved may alias anything, the members included.
+    const FatBox* const fat = fat_.data();
+    const double scale = scale_;
     bool any = false;
     for (size_t i = begin; i < end; ++i) {
-        const Vec2 r(radius[i], radius[i]);
-        moved[i] = leavesFat(tree_->GetFatAABB(proxy[i]), scale_, pos[i] - r, pos[i] + r, dt * vel[i]);
+        Lanes tree;
+        std::memcpy(&tree, &fat[proxy[i]], sizeof tree);
+        moved[i] = leavesFatBox(tree, scale, pos[i], radius[i], dt * vel[i]);
         any |= moved[i] != 0;
     }
     return any;

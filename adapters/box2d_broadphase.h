@@ -74,10 +74,19 @@ private:
     using OverlapFn = void (*)(void* context, BodyRef other);
     void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
+    /// A proxy's fat box as the tree holds it, the upper corner negated: (lo.x, lo.y, -hi.x,
+    /// -hi.y) in tree units. Then "box A holds box B" is one four-lane `<=`, and leavingCircles
+    /// reads 16 contiguous bytes per body instead of a 48-byte tree node.
+    struct alignas(16) FatBox {
+        float lane[4];
+    };
+    void keepFatBox(int proxy);
+
     struct Tree; ///< b2DynamicTree (box2d_broadphase.cpp)
     double scale_;
     std::unique_ptr<Tree> tree_;
     std::vector<BodyRef> body_;  ///< per proxy id (Box2D's user data cannot be changed)
+    std::vector<FatBox> fat_;    ///< per proxy id, the tree's fat boxes (kept in add and move)
 };
 
 } // namespace oh
