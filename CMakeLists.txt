@@ -18,7 +18,8 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 
 # Same scenario + same seed -> same numbers: no fused multiply-add reordering between builds.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# -fno-math-errno: sqrt inlines without its errno branch (its value is IEEE's either way).
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 if(OREHOLD_SANITIZE)
   # Any report ends the process, so that the test that triggered it fails.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -5,7 +5,9 @@
 // case never enters a region, and runs a copy of the body: the region takes the original's
 // address, after which any store might change it and its captures would be reloaded each pass.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <omp.h>
 
 namespace oh {
 
@@ -24,6 +26,20 @@ inline void parallelFor(int64_t n, int threads, bool parallel, Body&& body)
 #pragma omp for schedule(static) nowait
         for (int64_t i = 0; i < n; ++i) local(i);
     }
+}
+
+/// body(slice, begin, end) for `slices` equal slices [begin, end) of [0, n), slice s on thread s
+/// when `parallel` (then slices must be the team's size), else one after the other.
+template <class Body>
+inline void parallelSlices(size_t n, int slices, bool parallel, Body&& body)
+{
+    const auto run = [&](size_t s) { body(s, n * s / size_t(slices), n * (s + 1) / size_t(slices)); };
+    if (!parallel) {
+        for (size_t s = 0; s < size_t(slices); ++s) run(s);
+        return;
+    }
+#pragma omp parallel num_threads(slices)
+    run(size_t(omp_get_thread_num()));
 }
 
 /// As parallelFor, for a body that returns true where it finds something wrong: the smallest

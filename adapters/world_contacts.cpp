@@ -328,26 +328,40 @@ RollingContactParams World::rollingParams(const Contact& c, int i, int j, double
 
 void World::buildIncidence()
 {
-    // Entry 2u + 1: the particle is contact u's second body (it gets +force); 2u: its first.
-    const size_t n_pair = contacts_.particle.size(), n = n_pair + contacts_.wall.size();
-    incidence_start_.assign(p_.size() + 1, 0);
-    for (size_t u = 0; u < n; ++u) {
-        const Contact& c = contactAt(u);
-        ++incidence_start_[size_t(c.i) + 1];
-        if (u < n_pair) ++incidence_start_[size_t(c.j) + 1];
-    }
-    for (size_t p = 0; p < p_.size(); ++p) incidence_start_[p + 1] += incidence_start_[p];
-    incidence_.resize(size_t(incidence_start_.back()));
-    std::vector<int32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
-    for (size_t u = 0; u < n; ++u) {
-        const Contact& c = contactAt(u);
-        if (u < n_pair) {
-            incidence_[size_t(fill[size_t(c.i)]++)] = int32_t(2 * u);
-            incidence_[size_t(fill[size_t(c.j)]++)] = int32_t(2 * u + 1);
-        } else {
-            incidence_[size_t(fill[size_t(c.i)]++)] = int32_t(2 * u + 1);
+    // A counting sort by particle of the entries 2u + 1 (the particle is contact u's second body:
+    // it gets +force) and 2u (its first). Each thread counts and then places one slice of the
+    // contacts, after the entries of the slices before it, so every particle's entries are in
+    // contact order, as with one thread.
+    const size_t n_pair = contacts_.particle.size(), n = n_pair + contacts_.wall.size(), np = p_.size();
+    const int slices = parallel() ? threads_ : 1;
+    std::vector<int32_t> at(size_t(slices) * np, 0);  // per slice and particle: its count, then where it writes
+    const auto forEachEntry = [&](size_t begin, size_t end, auto&& fn) {
+        for (size_t u = begin; u < end; ++u) {
+            const Contact& c = contactAt(u);
+            if (u < n_pair) fn(c.i, int32_t(2 * u)), fn(c.j, int32_t(2 * u + 1));
+            else fn(c.i, int32_t(2 * u + 1));
+        }
+    };
+    parallelSlices(n, slices, parallel(), [&](size_t s, size_t begin, size_t end) {
+        int32_t* count = at.data() + s * np;
+        forEachEntry(begin, end, [&](int32_t p, int32_t) { ++count[p]; });
+    });
+    incidence_start_.resize(np + 1);
+    int32_t total = 0;
+    for (size_t p = 0; p < np; ++p) {
+        incidence_start_[p] = total;
+        for (size_t s = 0; s < size_t(slices); ++s) {
+            const int32_t k = at[s * np + p];
+            at[s * np + p] = total;
+            total += k;
         }
     }
+    incidence_start_[np] = total;
+    incidence_.resize(size_t(total));
+    parallelSlices(n, slices, parallel(), [&](size_t s, size_t begin, size_t end) {
+        int32_t* fill = at.data() + s * np;
+        forEachEntry(begin, end, [&](int32_t p, int32_t entry) { incidence_[size_t(fill[p]++)] = entry; });
+    });
     incidence_dirty_ = false;
 }
 
