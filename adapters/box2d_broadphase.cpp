@@ -1,7 +1,7 @@
 #include "box2d_broadphase.h"
 
 #include <algorithm>
-#include <cstring>
+#include <cmath>
 #include <box2d/b2_common.h>
 #include <box2d/b2_dynamic_tree.h>
 
@@ -45,28 +45,6 @@ inline bool leavesFat(const b2AABB& tree, double scale, const Vec2& lo, const Ve
     return !huge.Contains(tree);
 }
 
-using Lanes = float __attribute__((vector_size(16)));
-using Doubles = double __attribute__((vector_size(32)));  // four lanes, converted to Lanes
-
-/// leavesFat on a FatBox, lane by lane: the same float operations, the upper corner's negated
-/// (IEEE rounding is symmetric in sign, so they give the same numbers negated; a zero may change
-/// sign, which no comparison sees). No branch, and two or four lanes per operation.
-inline bool leavesFatBox(const Lanes& tree, double scale, const Vec2& pos, double radius, const Vec2& displacement)
-{
-    const Lanes flip = {1, 1, -1, -1};
-    // toBox2d's corners, pos -+ r, and the displacement, scaled in double and rounded to float.
-    const Doubles corners = (Doubles{pos.x(), pos.y(), pos.x(), pos.y()} + Doubles{-radius, -radius, radius, radius}) * scale;
-    const Lanes aabb = __builtin_convertvector(corners, Lanes) * flip;
-    const Doubles moves = Doubles{displacement.x(), displacement.y(), displacement.x(), displacement.y()} * scale;
-    const Lanes d = __builtin_convertvector(moves, Lanes) * (b2_aabbMultiplier * flip);
-    // std::min(d, 0.0f) on the lower lanes, -std::max(d, 0.0f) on the upper ones (NaN kept).
-    const Lanes zero = {0, 0, 0, 0};
-    const Lanes fat = (aabb - b2_aabbExtension) + (d > zero ? zero : d);
-    const Lanes huge = fat - 4.0f * b2_aabbExtension;
-    const auto inside = (tree <= aabb) & (huge <= tree);  // tree.Contains(aabb) && huge.Contains(tree)
-    return !(inside[0] & inside[1] & inside[2] & inside[3]);
-}
-
 } // namespace
 
 struct Box2dBroadphase::Tree : b2DynamicTree {};
@@ -80,21 +58,39 @@ void Box2dBroadphase::clear()
 {
     tree_ = std::make_unique<Tree>();
     body_.clear();
-    fat_.clear();
+    stay_.clear();
 }
 
-void Box2dBroadphase::keepFatBox(int proxy)
+void Box2dBroadphase::keepStayBox(int proxy, const Vec2& lo, const Vec2& hi)
 {
-    const b2AABB& box = tree_->GetFatAABB(proxy);
-    fat_[size_t(proxy)] = FatBox{{box.lowerBound.x, box.lowerBound.y, -box.upperBound.x, -box.upperBound.y}};
+    // In tree units, per axis: the tight box may move by delta while the tree's box T still holds
+    // it (delta >= -inner_lo, delta <= inner_hi) and is not 4 margins too big for it (delta <=
+    // 5R - inner_lo, delta >= inner_hi - 5R; the displacement only stretches the huge box, so it
+    // is left out). eps: 8 float spacings against the roundings of Box2D's float sums (the
+    // edge sweeps of tests/test_broadphase.cpp found none that needed it; 1e-6 of the coordinates).
+    const b2AABB& t = tree_->GetFatAABB(proxy);
+    const b2AABB a = toBox2d(scale_, lo, hi);
+    const double r5 = double(b2_aabbExtension) + double(4.0f * b2_aabbExtension);
+    const double size = std::max({std::abs(t.lowerBound.x), std::abs(t.lowerBound.y), std::abs(t.upperBound.x),
+                                  std::abs(t.upperBound.y)});
+    const double eps = std::ldexp(size + r5, -20);
+    const Vec2 centre = 0.5 * (lo + hi);
+    StayBox& box = stay_[size_t(proxy)];
+    for (int axis = 0; axis < 2; ++axis) {
+        const double inner_lo = double(a.lowerBound(axis)) - double(t.lowerBound(axis));
+        const double inner_hi = double(t.upperBound(axis)) - double(a.upperBound(axis));
+        // An empty range (low > high) sends the body to Box2D's test at every step.
+        box.low(axis) = centre(axis) + (std::max(-inner_lo, inner_hi - r5) + eps) / scale_;
+        box.high(axis) = centre(axis) + (std::min(r5 - inner_lo, inner_hi) - eps) / scale_;
+    }
 }
 
 int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
 {
     const int proxy = tree_->CreateProxy(toBox2d(scale_, lo, hi), nullptr);
-    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1), fat_.resize(size_t(proxy) + 1);
+    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1), stay_.resize(size_t(proxy) + 1);
     body_[size_t(proxy)] = body;
-    keepFatBox(proxy);
+    keepStayBox(proxy, lo, hi);
     return proxy;
 }
 
@@ -103,7 +99,7 @@ bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2
     const b2Vec2 d(static_cast<float>(displacement.x() * scale_),
                    static_cast<float>(displacement.y() * scale_));
     const bool moved = tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
-    if (moved) keepFatBox(proxy);
+    if (moved) keepStayBox(proxy, lo, hi);
     return moved;
 }
 
@@ -116,13 +112,19 @@ bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy,
                                      const Vec2* vel, double dt, uint8_t* moved) const
 {
     // Locals: the byte store into moved may alias anything, the members included.
-    const FatBox* const fat = fat_.data();
+    const StayBox* const stay = stay_.data();
     const double scale = scale_;
     bool any = false;
     for (size_t i = begin; i < end; ++i) {
-        Lanes tree;
-        std::memcpy(&tree, &fat[proxy[i]], sizeof tree);
-        moved[i] = leavesFatBox(tree, scale, pos[i], radius[i], dt * vel[i]);
+        // A centre in its stay box cannot have left (keepStayBox); NaN is not in it.
+        const StayBox& b = stay[proxy[i]];
+        const Vec2& c = pos[i];
+        if (c.x() >= b.low.x() && c.y() >= b.low.y() && c.x() <= b.high.x() && c.y() <= b.high.y()) {
+            moved[i] = 0;
+            continue;
+        }
+        const Vec2 r(radius[i], radius[i]);
+        moved[i] = leavesFat(tree_->GetFatAABB(proxy[i]), scale, c - r, c + r, dt * vel[i]);
         any |= moved[i] != 0;
     }
     return any;

@@ -74,19 +74,20 @@ private:
     using OverlapFn = void (*)(void* context, BodyRef other);
     void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
-    /// A proxy's fat box as the tree holds it, the upper corner negated: (lo.x, lo.y, -hi.x,
-    /// -hi.y) in tree units. Then "box A holds box B" is one four-lane `<=`, and leavingCircles
-    /// reads 16 contiguous bytes per body instead of a 48-byte tree node.
-    struct alignas(16) FatBox {
-        float lane[4];
+    /// Where a body's centre may go, in metres, while the tree's fat box certainly keeps it (the
+    /// tight box inside, the fat box not 4 margins too big), set at each insertion.
+    /// leavingCircles reads these 32 contiguous bytes per body, and Box2D's own test (a 48-byte
+    /// tree node) only for a centre outside them.
+    struct StayBox {
+        Vec2 low, high;
     };
-    void keepFatBox(int proxy);
+    void keepStayBox(int proxy, const Vec2& lo, const Vec2& hi);
 
     struct Tree; ///< b2DynamicTree (box2d_broadphase.cpp)
     double scale_;
     std::unique_ptr<Tree> tree_;
     std::vector<BodyRef> body_;  ///< per proxy id (Box2D's user data cannot be changed)
-    std::vector<FatBox> fat_;    ///< per proxy id, the tree's fat boxes (kept in add and move)
+    std::vector<StayBox> stay_;  ///< per proxy id (kept in add and move)
 };
 
 } // namespace oh

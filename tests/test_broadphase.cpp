@@ -11,34 +11,83 @@ using namespace oh;
 
 TEST_CASE("leaves() and leavingCircles() give MoveProxy's decision: still inside, left, and a fat box grown too large")
 {
-    const double skin = 1e-3, r = 3e-3;
-    Box2dBroadphase bp(skin);
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> step(-1.0, 1.0);
-    int agree = 0, reinserted = 0, kept = 0;
-    for (int body = 0; body < 20; ++body) {
-        Vec2 c(0.01 * body, 0.2);
-        const int proxy = bp.add(body, c - Vec2(r, r), c + Vec2(r, r));
-        for (int k = 0; k < 400; ++k) {
-            // Small jitter most of the time; now and then a fast move (a displacement that fattens
-            // the box along the motion), then stops that let the fat box outgrow the huge box.
-            const double scale = k % 50 == 0 ? 20 * skin : (k % 7 == 0 ? 2 * skin : 0.2 * skin);
-            const Vec2 d(scale * step(rng), scale * step(rng));
-            c += d;
-            const Vec2 lo = c - Vec2(r, r), hi = c + Vec2(r, r);
-            const bool predicted = bp.leaves(proxy, lo, hi, d);
-            // The range form World::findPairs calls, on this one body (displacement 1 s x d).
-            uint8_t in_range = 2;
-            const bool any = bp.leavingCircles(0, 1, &proxy, &c, &r, &d, 1.0, &in_range);
-            if (in_range != predicted || any != predicted) FAIL_CHECK("body ", body, " move ", k, ": leavingCircles differs");
-            const bool moved = bp.move(proxy, lo, hi, d);
-            agree += predicted == moved;
-            (moved ? reinserted : kept) += 1;
-            if (predicted != moved) FAIL_CHECK("body ", body, " move ", k, ": leaves() ", predicted, ", MoveProxy ", moved);
+    // Near the origin, and 150 m from it, where a float's rounding (1e-3 tree units) is a
+    // hundredth of the margin: leavingCircles's stay box must allow for it.
+    for (const double offset : {0.0, 150.0}) {
+        CAPTURE(offset);
+        const double skin = 1e-3, r = 3e-3;
+        Box2dBroadphase bp(skin);
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> step(-1.0, 1.0);
+        int agree = 0, reinserted = 0, kept = 0;
+        for (int body = 0; body < 20; ++body) {
+            Vec2 c(offset + 0.01 * body, offset + 0.2);
+            const int proxy = bp.add(body, c - Vec2(r, r), c + Vec2(r, r));
+            for (int k = 0; k < 400; ++k) {
+                // Small jitter most of the time; now and then a fast move (a displacement that
+                // fattens the box along the motion), then stops that let the fat box outgrow the
+                // huge box.
+                const double scale = k % 50 == 0 ? 20 * skin : (k % 7 == 0 ? 2 * skin : 0.2 * skin);
+                const Vec2 d(scale * step(rng), scale * step(rng));
+                c += d;
+                const Vec2 lo = c - Vec2(r, r), hi = c + Vec2(r, r);
+                const bool predicted = bp.leaves(proxy, lo, hi, d);
+                // The range form World::findPairs calls, on this one body (displacement 1 s x d).
+                uint8_t in_range = 2;
+                const bool any = bp.leavingCircles(0, 1, &proxy, &c, &r, &d, 1.0, &in_range);
+                if (in_range != predicted || any != predicted) FAIL_CHECK("body ", body, " move ", k, ": leavingCircles differs");
+                const bool moved = bp.move(proxy, lo, hi, d);
+                agree += predicted == moved;
+                (moved ? reinserted : kept) += 1;
+                if (predicted != moved) FAIL_CHECK("body ", body, " move ", k, ": leaves() ", predicted, ", MoveProxy ", moved);
+            }
+        }
+        CHECK(agree == 20 * 400);
+        // Both answers occur often, so the comparison means something.
+        CHECK(reinserted > 1000);
+        CHECK(kept > 1000);
+    }
+}
+
+TEST_CASE("leavingCircles: at the fat box's edges, where floats round, still Box2D's answer")
+{
+    // Far from the origin a tree unit's float spacing is 1e-4 to 1e-2 of the margin: centres are
+    // swept across each edge in steps of a thousandth of that spacing. The edges: the tight box
+    // leaving the fat box (+-1 margin on either axis), and a fat box stretched by a fast move
+    // becoming 4 margins too big as the body stops (the huge box's test). Skins, radii, places and
+    // stretches at random.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Vec2 still(0, 0);
+    int differ = 0, left = 0, stayed = 0;
+    for (int start = 0; start < 48; ++start) {
+        const double skin = 1e-4 * std::pow(100.0, u(rng)), r = skin * (1 + 10 * u(rng));
+        Box2dBroadphase bp(skin);
+        const Vec2 at(1000 * u(rng), 500 * u(rng));
+        const double spacing = std::ldexp(1.0, std::ilogb(std::max(at.x(), at.y()) * bp.unitsPerMetre()) - 23) / bp.unitsPerMetre();
+        const auto sweep = [&](int proxy, const Vec2& from, const Vec2& along) {
+            for (int k = -3000; k <= 3000; ++k) {
+                const Vec2 c = from + 1e-3 * spacing * k * along;
+                uint8_t moved = 2;
+                bp.leavingCircles(0, 1, &proxy, &c, &r, &still, 1.0, &moved);
+                const bool exact = bp.leaves(proxy, c - Vec2(r, r), c + Vec2(r, r), still);
+                differ += moved != exact;
+                (exact ? left : stayed) += 1;
+            }
+        };
+        const int proxy = bp.add(0, at - Vec2(r, r), at + Vec2(r, r));
+        for (const Vec2& edge : {Vec2(skin, 0), Vec2(-skin, 0), Vec2(0, skin), Vec2(0, -skin)}) {
+            sweep(proxy, at + edge, edge / skin);
+            // Reinserted after a move of 2 margins in one step, the box stretched 4 steps of
+            // 0.75 to 1.25 margins ahead: 4 margins too big near where the body stops.
+            const double stretch = 0.75 + 0.5 * u(rng);
+            const Vec2 moved_to = at + 2 * edge;
+            REQUIRE(bp.move(proxy, moved_to - Vec2(r, r), moved_to + Vec2(r, r), stretch * edge));
+            sweep(proxy, moved_to + (stretch - 1) * 4 * edge, edge / skin);
+            REQUIRE(bp.move(proxy, at - Vec2(r, r), at + Vec2(r, r), Vec2(0, 0)));  // back, unstretched
         }
     }
-    CHECK(agree == 20 * 400);
-    // Both answers occur often, so the comparison means something.
-    CHECK(reinserted > 1000);
-    CHECK(kept > 1000);
+    CHECK(differ == 0);
+    CHECK(left > 300000);
+    CHECK(stayed > 300000);
 }
