@@ -79,9 +79,15 @@ void Box2dBroadphase::keepStayBox(int proxy, const Vec2& lo, const Vec2& hi)
     for (int axis = 0; axis < 2; ++axis) {
         const double inner_lo = double(a.lowerBound(axis)) - double(t.lowerBound(axis));
         const double inner_hi = double(t.upperBound(axis)) - double(a.upperBound(axis));
-        // An empty range (low > high) sends the body to Box2D's test at every step.
-        box.low(axis) = centre(axis) + (std::max(-inner_lo, inner_hi - r5) + eps) / scale_;
-        box.high(axis) = centre(axis) + (std::min(r5 - inner_lo, inner_hi) - eps) / scale_;
+        const double low = centre(axis) + (std::max(-inner_lo, inner_hi - r5) + eps) / scale_;
+        const double high = centre(axis) + (std::min(r5 - inner_lo, inner_hi) - eps) / scale_;
+        // Kept in float, rounded inwards. An empty range (low > high) sends the body to Box2D's
+        // test at every step.
+        float& f_low = box.bound[axis];
+        float& f_high = box.bound[2 + axis];
+        f_low = static_cast<float>(low), f_high = static_cast<float>(high);
+        if (double(f_low) < low) f_low = std::nextafter(f_low, INFINITY);
+        if (double(f_high) > high) f_high = std::nextafter(f_high, -INFINITY);
     }
 }
 
@@ -117,9 +123,9 @@ bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy,
     bool any = false;
     for (size_t i = begin; i < end; ++i) {
         // A centre in its stay box cannot have left (keepStayBox); NaN is not in it.
-        const StayBox& b = stay[proxy[i]];
+        const float* b = stay[proxy[i]].bound;
         const Vec2& c = pos[i];
-        if (c.x() >= b.low.x() && c.y() >= b.low.y() && c.x() <= b.high.x() && c.y() <= b.high.y()) {
+        if (c.x() >= double(b[0]) && c.y() >= double(b[1]) && c.x() <= double(b[2]) && c.y() <= double(b[3])) {
             moved[i] = 0;
             continue;
         }

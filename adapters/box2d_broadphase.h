@@ -75,11 +75,12 @@ private:
     void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
     /// Where a body's centre may go, in metres, while the tree's fat box certainly keeps it (the
-    /// tight box inside, the fat box not 4 margins too big), set at each insertion.
-    /// leavingCircles reads these 32 contiguous bytes per body, and Box2D's own test (a 48-byte
-    /// tree node) only for a centre outside them.
+    /// tight box inside, the fat box not 4 margins too big), set at each insertion: x low, y low,
+    /// x high, y high, rounded inwards to float (a proxy id runs to twice the bodies: 16 bytes,
+    /// not 32). leavingCircles reads these per body, and Box2D's own test (a 48-byte tree node)
+    /// only for a centre outside them.
     struct StayBox {
-        Vec2 low, high;
+        float bound[4];
     };
     void keepStayBox(int proxy, const Vec2& lo, const Vec2& hi);
 
