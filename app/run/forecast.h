@@ -19,11 +19,12 @@ constexpr double kTypicalSettleFraction = 0.25;
 constexpr double kTypicalDischargedFraction = 0.6;
 /// A settled bed costs this much more per particle-step than the calibration's loose lattice (its
 /// contacts), discs and polygons apart: a polygon's contact is a manifold, several times a disc's.
-/// Each is twice the median actual/forecast of tools/forecast_check.py's table with the factor 2
-/// for both (b4a0233, quiet 2-core machine: 0.73 over the 19 disc scenarios, 2.93 over the 3
-/// polygon ones; README "Run-time forecast against the run").
-constexpr double kPackedCostFactorDiscs = 1.5;
-constexpr double kPackedCostFactorPolygons = 6.0;
+/// Each is the factor before times the median actual/forecast of tools/forecast_check.py's table
+/// (README "Run-time forecast against the run"): from 2 for both at b4a0233 (0.73 over the 19 disc
+/// scenarios, 2.93 over the 3 polygon ones) to 1.5 and 6; then at 1f81611, after the disc path
+/// got faster than the polygon one, 1.19 and 1.21 (quiet 2-core machine) to 1.8 and 7.3.
+constexpr double kPackedCostFactorDiscs = 1.8;
+constexpr double kPackedCostFactorPolygons = 7.3;
 /// The factor of a scenario's particles: by the share of polygons among them.
 double packedCostFactor(const ShapeDef& shapes);
 
