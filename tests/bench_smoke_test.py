@@ -72,6 +72,14 @@ r = bench("--case", "wide", "--copies", "3", "--particles", "300", "--settle", "
           "--markdown", "--write-particles", csv_path)
 check(r.returncode == 0, f"wide case exits 0 ({r.returncode}: {r.stderr.strip()[-300:]})")
 check("| wide | disc | paper | 900 | 1 |" in r.stdout, "wide case row: 900 particles")
+# Each tile is the settled box in its own cell, springs and all: one step later the wide bed
+# touches where the box did, contact for contact (a settled bed: none made or broken in a step).
+m = re.search(r"tiles: (\d+) x (\d+) touching contacts carried over", r.stdout)
+after = re.search(r"wide bed: (\d+) touching contacts after its first step", r.stdout)
+check(m is not None and after is not None, "wide case reports the contacts it carried over")
+if m and after:
+    check(int(m[1]) == 3 and int(m[2]) > 0 and int(after[1]) == 3 * int(m[2]),
+          f"wide bed: {after[1]} touching contacts after a step = 3 x the box's {m[2]}")
 with open(csv_path) as f:
     p = [(float(q["x_m"]), float(q["y_m"]), float(q["radius_m"])) for q in csv.DictReader(f)]
 check(len(p) == 900, f"wide state holds 900 particles ({len(p)})")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <fmt/format.h>
 
 #include "packing.h"
 #include "random.h"
@@ -58,27 +59,50 @@ Particles benchLattice(const BenchCase& c)
     return particles;
 }
 
-Particles tiledBoxes(const Particles& box, int copies)
+TiledBoxes tiledBoxes(const Particles& box, const ContactList& springs, int copies)
 {
+    const size_t n = box.size();
     const double band = 2 * *std::max_element(box.radius.begin(), box.radius.end());
-    std::vector<size_t> order(box.size() * size_t(copies));
+    std::vector<size_t> order(n * size_t(copies));
     std::iota(order.begin(), order.end(), size_t(0));
-    const auto x = [&](size_t k) { return box.pos[k % box.size()].x() + kBoxWidth_m * double(k / box.size()); };
-    const auto row = [&](size_t k) { return std::floor(box.pos[k % box.size()].y() / band); };
+    const auto x = [&](size_t k) { return box.pos[k % n].x() + kBoxWidth_m * double(k / n); };
+    const auto row = [&](size_t k) { return std::floor(box.pos[k % n].y() / band); };
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
         return row(a) != row(b) ? row(a) < row(b) : x(a) < x(b);
     });
-    Particles out;
-    for (size_t k : order) {
-        out.appendFrom(box, k % box.size());
-        out.pos.back().x() = x(k);
+    TiledBoxes out;
+    std::vector<int32_t> new_index(order.size());
+    for (size_t k = 0; k < order.size(); ++k) {
+        out.particles.appendFrom(box, order[k] % n);
+        out.particles.pos.back().x() = x(order[k]);
+        new_index[order[k]] = int32_t(k);
     }
+    // Tile t's contacts are the box's on particles t n + i, its walls those of cell t (the box's
+    // walls are bottom, left, right; benchWalls' are the bottom, then x = 0, 0.4 m, ...).
+    for (int t = 0; t < copies; ++t) {
+        const int32_t shift = int32_t(n) * t;
+        for (Contact c : springs.particle) {
+            c.i += shift, c.j += shift;
+            out.springs.particle.push_back(c);
+        }
+        for (Contact c : springs.wall) {
+            c.i += shift;
+            if (c.j > 0) c.j += t;
+            out.springs.wall.push_back(c);
+        }
+    }
+    out.springs.renumber(new_index);
     return out;
 }
 
 std::vector<WallDef> benchWalls(int copies)
 {
-    return boxWalls(kBoxWidth_m * copies, kBoxHeight_m, false);
+    std::vector<WallDef> walls = boxWalls(kBoxWidth_m, kBoxHeight_m, false);
+    walls[0].p1.x() = kBoxWidth_m * copies;
+    walls[2].name = "cell 1";
+    for (int k = 2; k <= copies; ++k)
+        walls.push_back({fmt::format("cell {}", k), Vec2(kBoxWidth_m * k, 0), Vec2(kBoxWidth_m * k, kBoxHeight_m), {}});
+    return walls;
 }
 
 } // namespace oh

@@ -24,12 +24,21 @@ WorldDef benchWorldDef(const BenchCase& c, int threads);
 /// The box's lattice of c.particles, released (not settled) in the 400 mm box.
 Particles benchLattice(const BenchCase& c);
 
-/// `copies` of a settled 400 mm box's particles side by side (box i shifted by i x 0.4 m), in the
-/// order a lattice release across the whole width leaves them: bands one largest diameter high,
-/// bottom up, each from left to right (no locality the box's own order would lend).
-Particles tiledBoxes(const Particles& box, int copies);
+struct TiledBoxes {
+    Particles particles;
+    ContactList springs;  ///< the tiles' contacts with their springs (World::restore's lists)
+};
 
-/// The walls of `copies` boxes' width, 2 m high, open at the top.
+/// `copies` of a settled 400 mm box side by side, each in its own 400 mm cell (box i shifted by
+/// i x 0.4 m), in the order a lattice release across the whole width leaves them: bands one
+/// largest diameter high, bottom up, each from left to right (no locality the box's own order
+/// would lend). Each tile keeps the box's contacts and springs (`springs`, sorted for
+/// World::restore), so the wide bed is as settled as the box at every size: what changes with
+/// the size is the cost of the bookkeeping, not the work of the contacts.
+TiledBoxes tiledBoxes(const Particles& box, const ContactList& springs, int copies);
+
+/// The walls of `copies` cells 0.4 m wide, 2 m high, open at the top: the bottom across them
+/// all, then the vertical walls at x = 0, 0.4 m, ..., copies x 0.4 m (one between two cells).
 std::vector<WallDef> benchWalls(int copies);
 
 } // namespace oh

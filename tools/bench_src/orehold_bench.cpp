@@ -113,13 +113,25 @@ int main(int argc, char** argv)
                    world->particles().size(), c.shape, c.law, world->time(), world->stepCount(), world->timeStep(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t_settle).count(),
                    world->kineticEnergy());
-        if (c.copies > 1) { // a fresh World: the tiles' springs start unloaded
-            Particles tiled = tiledBoxes(world->particles(), c.copies);
+        if (c.copies > 1) { // a fresh World in the settled state of its tiles, springs included
+            TiledBoxes tiled = tiledBoxes(world->particles(), world->contacts(), c.copies);
+            Particles box_particles = world->particles();
+            const size_t box_touching = world->contacts().touchingCount();
+            const double time_s = world->time();
+            const int64_t steps_done = world->stepCount();
             world.reset();
-            // Moved in, not copied: the bench holds one copy of the state, as a run does.
-            world = std::make_unique<World>(benchWorldDef(c, threads[0]), std::move(tiled), benchWalls(c.copies));
+            // Built on the box's particles (the same time step), then given the tiles: moved in,
+            // not copied, so the bench holds one copy of the particles, as a run does.
+            world = std::make_unique<World>(benchWorldDef(c, threads[0]), std::move(box_particles), benchWalls(c.copies));
+            world->restore(time_s, steps_done, std::move(tiled.particles), tiled.springs.particle, tiled.springs.wall);
+            fmt::print("tiles: {} x {} touching contacts carried over with their springs; set-up peak RSS {:.1f} MiB\n",
+                       c.copies, box_touching, statusBytes("VmHWM:") / 1048576);
         }
+        // The tiling's scratch (the tiled copy and its springs, freed above) is not the stepping
+        // world's memory: the peak counts from here (proc(5), clear_refs: 5 resets VmHWM).
+        if (c.copies > 1) std::ofstream("/proc/self/clear_refs") << "5";
         world->step(); // contact lists and tree built: the memory of the stepping world
+        if (c.copies > 1) fmt::print("wide bed: {} touching contacts after its first step\n", world->contacts().touchingCount());
         const double n = double(world->particles().size());
         const double peak = statusBytes("VmHWM:");
         const ContactList& pairs = world->contacts();
