@@ -28,18 +28,17 @@ inline void parallelFor(int64_t n, int threads, bool parallel, Body&& body)
     }
 }
 
-/// body(slice, begin, end) for `slices` equal slices [begin, end) of [0, n), slice s on thread s
-/// when `parallel` (then slices must be the team's size), else one after the other.
+/// body(s) for s in [0, slices): slice s on thread s when `parallel` (a team smaller than asked
+/// for takes the rest in turn), else one after the other.
 template <class Body>
-inline void parallelSlices(size_t n, int slices, bool parallel, Body&& body)
+inline void parallelSlices(int slices, bool parallel, Body&& body)
 {
-    const auto run = [&](size_t s) { body(s, n * s / size_t(slices), n * (s + 1) / size_t(slices)); };
     if (!parallel) {
-        for (size_t s = 0; s < size_t(slices); ++s) run(s);
+        for (size_t s = 0; s < size_t(slices); ++s) body(s);
         return;
     }
 #pragma omp parallel num_threads(slices)
-    run(size_t(omp_get_thread_num()));
+    for (size_t s = size_t(omp_get_thread_num()); s < size_t(slices); s += size_t(omp_get_num_threads())) body(s);
 }
 
 /// As parallelFor, for a body that returns true where it finds something wrong: the smallest

@@ -105,7 +105,7 @@ void World::rebuildPairs(const std::vector<Contact>& particle_history, const std
     // must therefore not be the World's own lists (callers move them out first).
     contacts_ = ContactList();
     contact_energy_.clear();  // its entries belonged to the old lists
-    incidence_dirty_ = true;
+    slices_dirty_ = true;
     polygons_ = std::make_unique<Box2dPolygons>(p_, broadphase_.unitsPerMetre());
     broadphase_.clear();
     particle_proxy_.resize(p_.size());
@@ -284,7 +284,7 @@ void World::moveWalls()
             broadphase_.remove(wall_proxy_[w]);
             wall_proxy_[w] = -1;
             contacts_.dropWall(int(w));
-            incidence_dirty_ = true;
+            slices_dirty_ = true;
             continue;
         }
         if (wall_state_[w].a == before.a && wall_state_[w].b == before.b) continue;
@@ -323,8 +323,8 @@ void World::findPairs()
             any |= particle_moved_[i] != 0;
         }
     if (!any) return;
-    incidence_dirty_ |= contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
-                                         [this](Contact& c, bool wall) { initContact(c, wall); });
+    slices_dirty_ |= contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
+                                      [this](Contact& c, bool wall) { initContact(c, wall); });
 }
 
 void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) const

@@ -166,7 +166,7 @@ private:
     /// Contact u's bodies parted: its springs reset.
     void apart(Contact& c, size_t u)
     {
-        if (threads_ > 1) results_[u] = ContactResult{};
+        if (!slices_.seam_particles.empty() && isSeamContact(c, u)) results_[u] = ContactResult{};
         if (energy_on_) {
             // The springs' energy goes with the contact, booked to the slider, so that it leaves
             // the elastic total with a matching loss: the spring + dashpot reset leaves the
@@ -190,11 +190,11 @@ private:
     /// energy (null: not kept): each point's energy terms.
     template <bool kHertz>
     void evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEnergy* energy) const;
-    /// The points' forces summed per contact into results_, with the contact's rolling resistance;
-    /// with energy (the points' terms), the contact's into contact_energy_.
-    /// The energy terms and the gather (more than one thread) are compile-time choices: the
-    /// one-thread loop without them is the benchmark's and the common run's.
-    template <bool kEnergy, bool kGather>
+    /// The points' forces summed per contact, with the contact's rolling resistance, and added to
+    /// both bodies, or kept in results_ for a seam particle's sum (kSeams: more than one slice);
+    /// with energy (the points' terms), the contact's into contact_energy_. The energy terms and
+    /// the seams are compile-time choices: the one-thread loop without them is the benchmark's.
+    template <bool kEnergy, bool kSeams>
     void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy);
     /// Ai et al.'s per-contact rolling models (constant torque, EPSD; the caller checks the law
     /// has one) for a disc j and a disc i (or a wall, i < 0): the torque on the first body; e
@@ -203,9 +203,15 @@ private:
     /// Ai et al.'s spring, dashpot and cap for contact c of disc j and disc i (or a wall, i < 0)
     /// under a normal force f_n.
     RollingContactParams rollingParams(const Contact& c, int i, int j, double f_n) const;
-    /// Every particle's force and torque: gravity plus its contacts' results, in pair-list order.
-    void gatherContactResults();
-    void buildIncidence();
+    /// Each slice's contacts (ContactSlices) in blocks: emitted, evaluated and summed.
+    void contactSlice(size_t slice);
+    /// The seam particles' force and torque: gravity plus their contacts' results, in pair-list order.
+    void sumSeams();
+    void buildSlices();
+    bool isSeamContact(const Contact& c, size_t u) const
+    {
+        return slices_.seam_slot[size_t(c.i)] >= 0 || (u < contacts_.particle.size() && slices_.seam_slot[size_t(c.j)] >= 0);
+    }
     void frameForces();
     void rotationCap();
     void kick();
@@ -262,25 +268,39 @@ private:
     /// start and barriers cost more than the work (on a busy machine, far more).
     static constexpr size_t kParallelParticles = 1000;
     bool parallel() const { return threads_ > 1 && p_.size() >= kParallelParticles; }
-    /// Per contact (pair list entry u): the force on the second body and the torques on both.
+    /// The contact stage cut by particles (world_contacts.cpp): slice s owns a range of particles
+    /// (as many contacts in each slice), and the pairs and wall contacts whose first particle is
+    /// one of them (the lists are sorted by it), and adds their forces straight into its own
+    /// particles in pair-list order, as one thread does. A particle that is the second body of a
+    /// pair owned by an earlier slice is a seam particle: its contacts' results are kept, and
+    /// summed for it after the slices, in pair-list order, so every sum is the one-thread sum.
+    /// Rebuilt when the pair lists change; one slice (no seams) with one thread.
+    struct ContactSlices {
+        std::vector<size_t> particle_begin, pair_begin, wall_begin;  ///< per slice, then the ends
+        std::vector<int32_t> seam_slot;              ///< per particle: its seam index, or -1
+        std::vector<int32_t> seam_particles;         ///< in index order
+        /// Each seam particle's entries in pair-list order (2u + 1: contact u with it as the
+        /// second body; 2u: as the first), from seam_start[k] to seam_start[k + 1].
+        std::vector<int32_t> seam_start, seam_entries;
+    };
+    ContactSlices slices_;
+    bool slices_dirty_ = true;
+    /// Per contact (pair list entry u) with a seam particle: the force on the second body and the
+    /// torques on both.
     struct ContactResult {
         Vec2 force = Vec2::Zero();
         double torque_first = 0, torque_second = 0;
         int32_t touching = 0;
     };
     std::vector<ContactResult> results_;
-    /// Each particle's pair-list entries (2u + 1: its contact u as the second body; 2u: as the
-    /// first), in pair-list order; rebuilt when the pair lists change.
-    std::vector<int32_t> incidence_start_, incidence_;
-    bool incidence_dirty_ = true;
-    std::vector<ContactPointStream> block_points_;  ///< per thread, reused from step to step
-    std::vector<BlowUp> blow_ups_;                  ///< per block
+    std::vector<ContactPointStream> block_points_;  ///< per slice, reused from step to step
+    std::vector<BlowUp> blow_ups_;                  ///< per slice: its pairs', then its walls' first
     std::unique_ptr<Box2dPolygons> polygons_;
 
     bool energy_on_ = false;
     EnergyBalance energy_;
     std::vector<ContactEnergy> contact_energy_;             ///< per pair-list entry, the last stage
-    std::vector<std::vector<ContactEnergy>> block_energy_;  ///< per thread: the block's points
+    std::vector<std::vector<ContactEnergy>> block_energy_;  ///< per slice: the block's points
     std::vector<double> cap_torque_;                        ///< per particle: the torque before the cap
     std::vector<double> cap_loss_;                          ///< per particle: the cap's share this step
 };

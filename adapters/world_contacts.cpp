@@ -1,11 +1,12 @@
 // The contact stage of World::step as passes over one stream of contact points
 // (contact_points.h). The candidate pairs are cut into blocks; in each block geometry emits the
 // points, the contact law evaluates each one (contact_law/contact_point.h), and the points'
-// forces are summed per contact (ContactResult). Blocks run on the threads; a gather then sums
-// each particle's contacts in the order of the pair lists, so the sums, and the run, are the same
-// with any number of threads.
+// forces are summed per contact and added to its bodies. The threads take slices of the
+// particles with their contacts (World::ContactSlices); each particle's sum is made in the order
+// of the pair lists, so the sums, and the run, are the same with any number of threads.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -66,51 +67,60 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
 
 void World::contactForces()
 {
-    const size_t n_pair = contacts_.particle.size(), n = n_pair + contacts_.wall.size();
-    const bool gather = threads_ > 1;
-    if (gather) {
-        results_.resize(n);
-        if (incidence_dirty_) buildIncidence();
-    } else {
-        for (size_t i = 0; i < p_.size(); ++i) p_.force[i] = p_.mass[i] * gravity_;
-        std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
-        std::fill(p_.contact_count.begin(), p_.contact_count.end(), uint16_t(0));
-    }
+    if (slices_dirty_) buildSlices();
+    const size_t slices = slices_.pair_begin.size() - 1;
+    if (!slices_.seam_particles.empty()) results_.resize(contacts_.particle.size() + contacts_.wall.size());
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds.
         parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) { polygons_->turn(p_, size_t(i)); });
     }
-    const size_t blocks = (n + kBlock - 1) / kBlock;
-    blow_ups_.assign(blocks, BlowUp{});
-    block_points_.resize(size_t(threads_));
+    blow_ups_.assign(2 * slices, BlowUp{});
+    block_points_.resize(slices);
     if (energy_on_) {
-        contact_energy_.resize(n);
-        block_energy_.resize(size_t(threads_));
+        contact_energy_.resize(contacts_.particle.size() + contacts_.wall.size());
+        block_energy_.resize(slices);
     }
-    parallelFor(int64_t(blocks), threads_, parallel(), [&](int64_t block) {
-        const size_t b = size_t(block);
-        ContactPointStream& points = block_points_[size_t(omp_get_thread_num())];
-        points.resize(2 * kBlock);  // at most two points per contact; rows are written, not zeroed
-        const size_t end = std::min(n, (b + 1) * kBlock);
-        const size_t count = emitContactPoints(b * kBlock, end, points.data(), blow_ups_[b]);
-        if (blow_ups_[b].hit) return;
-        ContactEnergy* energy = nullptr;
-        if (energy_on_) {
-            block_energy_[size_t(omp_get_thread_num())].resize(2 * kBlock);
-            energy = block_energy_[size_t(omp_get_thread_num())].data();
-        }
-        if (law_.normal == NormalModel::hertz) evaluateContactPoints<true>(points.data(), count, energy);
-        else evaluateContactPoints<false>(points.data(), count, energy);
-        if (energy)
-            gather ? sumContactPoints<true, true>(points.data(), count, energy)
-                   : sumContactPoints<true, false>(points.data(), count, energy);
-        else
-            gather ? sumContactPoints<false, true>(points.data(), count, nullptr)
-                   : sumContactPoints<false, false>(points.data(), count, nullptr);
-    });
+    parallelSlices(int(slices), parallel(), [&](size_t s) { contactSlice(s); });
+    // The first in pair-list order is named: the slices' pairs, then the slices' wall contacts.
     for (const BlowUp& e : blow_ups_)
         if (e.hit) overlapBlowUp(e.particle, e.overlap, e.radius, e.other, e.wall);
-    if (gather) gatherContactResults();
+    if (!slices_.seam_particles.empty()) sumSeams();
+}
+
+void World::contactSlice(size_t slice)
+{
+    for (size_t i = slices_.particle_begin[slice]; i < slices_.particle_begin[slice + 1]; ++i) {
+        p_.force[i] = p_.mass[i] * gravity_;
+        p_.torque[i] = 0.0;
+        p_.contact_count[i] = 0;
+    }
+    ContactPointStream& points = block_points_[slice];
+    points.resize(2 * kBlock);  // at most two points per contact; rows are written, not zeroed
+    ContactEnergy* energy = nullptr;
+    if (energy_on_) {
+        block_energy_[slice].resize(2 * kBlock);
+        energy = block_energy_[slice].data();
+    }
+    const bool seams = !slices_.seam_particles.empty();
+    const auto run = [&](size_t begin, size_t end, BlowUp& blow_up) {
+        for (size_t b = begin; b < end; b += kBlock) {
+            const size_t count = emitContactPoints(b, std::min(end, b + kBlock), points.data(), blow_up);
+            if (blow_up.hit) return;
+            if (law_.normal == NormalModel::hertz) evaluateContactPoints<true>(points.data(), count, energy);
+            else evaluateContactPoints<false>(points.data(), count, energy);
+            if (energy)
+                seams ? sumContactPoints<true, true>(points.data(), count, energy)
+                      : sumContactPoints<true, false>(points.data(), count, energy);
+            else
+                seams ? sumContactPoints<false, true>(points.data(), count, nullptr)
+                      : sumContactPoints<false, false>(points.data(), count, nullptr);
+        }
+    };
+    const size_t n_pair = contacts_.particle.size();
+    run(slices_.pair_begin[slice], slices_.pair_begin[slice + 1], blow_ups_[slice]);
+    if (!blow_ups_[slice].hit)
+        run(n_pair + slices_.wall_begin[slice], n_pair + slices_.wall_begin[slice + 1],
+            blow_ups_[slices_.pair_begin.size() - 1 + slice]);  // after every slice's pairs
 }
 
 size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows, BlowUp& blow_up)
@@ -219,7 +229,7 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
     }
 }
 
-template <bool kEnergy, bool kGather>
+template <bool kEnergy, bool kSeams>
 void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy)
 {
     // Ai et al.'s per-contact models; the paper's cap acts per particle (World::rotationCap).
@@ -233,6 +243,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
     Vec2* const force_sum = p_.force.data();
     double* const torque_sum = p_.torque.data();
     uint16_t* const contact_count = p_.contact_count.data();
+    const int32_t* const seam_slot = slices_.seam_slot.data();
     Vec2 centre = Vec2::Zero();
     ContactResult out;
     ContactEnergy contact_energy;
@@ -288,15 +299,16 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             if (kEnergy && wall) contact_energy.wall_work -= m_first * wall_omega * dt_;
         }
         if constexpr (kEnergy) contact_energy_[size_t(r.contact)] = contact_energy;
-        if constexpr (kGather) {
-            results_[size_t(r.contact)] = out;
-            continue;
+        // A seam particle's share waits for sumSeams; the other body's is added here, in
+        // pair-list order (its slice owns all its contacts).
+        const bool seam_j = kSeams && seam_slot[j] >= 0, seam_i = kSeams && !wall && seam_slot[i] >= 0;
+        if (seam_i || seam_j) results_[size_t(r.contact)] = out;
+        if (!seam_j) {
+            force_sum[j] += out.force;
+            torque_sum[j] += out.torque_second;
+            ++contact_count[j];
         }
-        // One thread: the gather's additions in the gather's order (pair-list order per particle).
-        force_sum[j] += out.force;
-        torque_sum[j] += out.torque_second;
-        ++contact_count[j];
-        if (!wall) {
+        if (!wall && !seam_i) {
             force_sum[i] -= out.force;
             torque_sum[i] += out.torque_first;
             ++contact_count[i];
@@ -326,53 +338,82 @@ RollingContactParams World::rollingParams(const Contact& c, int i, int j, double
     return rollingContactParams(law_.rolling, pl.k_n, pl.mu_r, law_.eta_r, law_.f_r, r_r, i_r, f_n);
 }
 
-void World::buildIncidence()
+void World::buildSlices()
 {
-    // A counting sort by particle of the entries 2u + 1 (the particle is contact u's second body:
-    // it gets +force) and 2u (its first). Each thread counts and then places one slice of the
-    // contacts, after the entries of the slices before it, so every particle's entries are in
-    // contact order, as with one thread.
-    const size_t n_pair = contacts_.particle.size(), n = n_pair + contacts_.wall.size(), np = p_.size();
-    const int slices = parallel() ? threads_ : 1;
-    std::vector<int32_t> at(size_t(slices) * np, 0);  // per slice and particle: its count, then where it writes
-    const auto forEachEntry = [&](size_t begin, size_t end, auto&& fn) {
-        for (size_t u = begin; u < end; ++u) {
-            const Contact& c = contactAt(u);
-            if (u < n_pair) fn(c.i, int32_t(2 * u)), fn(c.j, int32_t(2 * u + 1));
-            else fn(c.i, int32_t(2 * u + 1));
-        }
+    const size_t np = p_.size(), n_pair = contacts_.particle.size();
+    const size_t slices = threads_ > 1 ? std::min(size_t(threads_), np) : 1;
+    ContactSlices& cs = slices_;
+    const auto firstOf = [](const std::vector<Contact>& list, size_t p) {
+        return size_t(std::partition_point(list.begin(), list.end(), [p](const Contact& c) { return size_t(c.i) < p; }) -
+                      list.begin());
     };
-    parallelSlices(n, slices, parallel(), [&](size_t s, size_t begin, size_t end) {
-        int32_t* count = at.data() + s * np;
-        forEachEntry(begin, end, [&](int32_t p, int32_t) { ++count[p]; });
-    });
-    incidence_start_.resize(np + 1);
-    int32_t total = 0;
-    for (size_t p = 0; p < np; ++p) {
-        incidence_start_[p] = total;
-        for (size_t s = 0; s < size_t(slices); ++s) {
-            const int32_t k = at[s * np + p];
-            at[s * np + p] = total;
-            total += k;
+    // Slices of equal work: as many contacts each, cut between two particles.
+    const auto contactsBefore = [&](size_t p) { return firstOf(contacts_.particle, p) + firstOf(contacts_.wall, p); };
+    const size_t n = n_pair + contacts_.wall.size();
+    cs.particle_begin.resize(slices + 1);
+    cs.pair_begin.resize(slices + 1);
+    cs.wall_begin.resize(slices + 1);
+    for (size_t s = 0; s <= slices; ++s) {
+        size_t lo = s == 0 ? 0 : cs.particle_begin[s - 1], hi = np;  // the first p with contactsBefore(p) >= target
+        const size_t target = s == slices ? n + 1 : n * s / slices;
+        while (lo < hi) {
+            const size_t mid = lo + (hi - lo) / 2;
+            contactsBefore(mid) < target ? lo = mid + 1 : hi = mid;
         }
+        cs.particle_begin[s] = s == slices ? np : lo;
+        cs.pair_begin[s] = firstOf(contacts_.particle, cs.particle_begin[s]);
+        cs.wall_begin[s] = firstOf(contacts_.wall, cs.particle_begin[s]);
     }
-    incidence_start_[np] = total;
-    incidence_.resize(size_t(total));
-    parallelSlices(n, slices, parallel(), [&](size_t s, size_t begin, size_t end) {
-        int32_t* fill = at.data() + s * np;
-        forEachEntry(begin, end, [&](int32_t p, int32_t entry) { incidence_[size_t(fill[p]++)] = entry; });
+    cs.seam_particles.clear();
+    slices_dirty_ = false;
+    if (slices == 1) return;
+    // The seam particles: second bodies of pairs whose first is in an earlier slice (a few rows
+    // of particles where the slices meet, as the particles lie in space).
+    std::vector<std::vector<int32_t>> found(slices);
+    parallelSlices(int(slices), parallel(), [&](size_t s) {
+        for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u)
+            if (size_t(contacts_.particle[u].j) >= cs.particle_begin[s + 1]) found[s].push_back(contacts_.particle[u].j);
     });
-    incidence_dirty_ = false;
+    for (const std::vector<int32_t>& f : found) cs.seam_particles.insert(cs.seam_particles.end(), f.begin(), f.end());
+    std::sort(cs.seam_particles.begin(), cs.seam_particles.end());
+    cs.seam_particles.erase(std::unique(cs.seam_particles.begin(), cs.seam_particles.end()), cs.seam_particles.end());
+    cs.seam_slot.assign(np, -1);
+    for (size_t k = 0; k < cs.seam_particles.size(); ++k) cs.seam_slot[size_t(cs.seam_particles[k])] = int32_t(k);
+    // Their entries, per slice in pair-list order: its pairs, then its walls. Slice after slice
+    // that is each one's pair-list order too, as a particle's wall contacts are all in its own.
+    std::vector<std::vector<std::pair<int32_t, int32_t>>> entries(slices);  // (seam index, entry)
+    parallelSlices(int(slices), parallel(), [&](size_t s) {
+        for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u) {
+            const Contact& c = contacts_.particle[u];
+            if (cs.seam_slot[size_t(c.i)] >= 0) entries[s].emplace_back(cs.seam_slot[size_t(c.i)], int32_t(2 * u));
+            if (cs.seam_slot[size_t(c.j)] >= 0) entries[s].emplace_back(cs.seam_slot[size_t(c.j)], int32_t(2 * u + 1));
+        }
+        for (size_t w = cs.wall_begin[s]; w < cs.wall_begin[s + 1]; ++w) {
+            const int32_t slot = cs.seam_slot[size_t(contacts_.wall[w].i)];
+            if (slot >= 0) entries[s].emplace_back(slot, int32_t(2 * (n_pair + w) + 1));
+        }
+    });
+    // A counting sort by seam particle keeps each one's entries in that order.
+    cs.seam_start.assign(cs.seam_particles.size() + 1, 0);
+    for (const auto& list : entries)
+        for (const auto& e : list) ++cs.seam_start[size_t(e.first) + 1];
+    std::partial_sum(cs.seam_start.begin(), cs.seam_start.end(), cs.seam_start.begin());
+    cs.seam_entries.resize(size_t(cs.seam_start.back()));
+    std::vector<int32_t> fill(cs.seam_start.begin(), cs.seam_start.end() - 1);
+    for (const auto& list : entries)
+        for (const auto& e : list) cs.seam_entries[size_t(fill[size_t(e.first)]++)] = e.second;
 }
 
-void World::gatherContactResults()
+void World::sumSeams()
 {
-    parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t p) {
+    const ContactSlices& cs = slices_;
+    parallelFor(int64_t(cs.seam_particles.size()), threads_, parallel(), [&](int64_t k) {
+        const size_t p = size_t(cs.seam_particles[size_t(k)]);
         Vec2 f = p_.mass[p] * gravity_;
         double torque = 0.0;
         int count = 0;
-        for (int32_t e = incidence_start_[p]; e < incidence_start_[p + 1]; ++e) {
-            const int32_t entry = incidence_[size_t(e)];
+        for (int32_t e = cs.seam_start[size_t(k)]; e < cs.seam_start[size_t(k) + 1]; ++e) {
+            const int32_t entry = cs.seam_entries[size_t(e)];
             const ContactResult& r = results_[size_t(entry >> 1)];
             if (entry & 1) f += r.force, torque += r.torque_second;
             else f -= r.force, torque += r.torque_first;

@@ -54,7 +54,7 @@ void World::reorderAlongCurve()
     }
     contacts_.renumber(new_index);
     contact_energy_.clear();  // its entries belonged to the old lists, as after a restore
-    incidence_dirty_ = true;
+    slices_dirty_ = true;
 }
 
 } // namespace oh

@@ -1,7 +1,8 @@
 // Threads change the speed, never the numbers: a pouring mixture of discs and hexagons (pairs
 // forming and parting, two-point manifolds, wall contacts, the epsd rolling springs) stepped
 // with one, two and three threads ends in the same state, bit for bit. One thread scatters the
-// forces directly, more threads gather them per particle: the test also holds the two paths equal.
+// forces directly; more threads cut the particles into slices, and sum the seam particles (where
+// slices meet) after them: the test also holds the two paths equal.
 #include <cstring>
 #include <vector>
 #include <doctest/doctest.h>
@@ -67,9 +68,9 @@ void checkSameRun(const World& one, const World& many)
     }
 }
 
-TEST_CASE("threads: the gather per particle adds what the direct scatter adds, in the same order")
+TEST_CASE("threads: the slices and their seams add what one slice adds, in the same order")
 {
-    // 90 particles: below World::kParallelParticles, so two threads take the gather path on one thread.
+    // 90 particles: below World::kParallelParticles, so two threads' slices run on one thread.
     for (const std::string rolling : {"paper_reduced", "epsd"}) {
         CAPTURE(rolling);
         const World one = pouringMixture(1, rolling, 90, 0.1, 0.05);
