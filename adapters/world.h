@@ -10,6 +10,7 @@
 //   frameForces      fictitious forces of a moving frame (a rolling hold), when one is set
 //   rotationCap      the paper's cap on the summed moment (per particle)
 //   kick             v += dt/2 F/m, checks for NaN / runaway overlap
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -166,7 +167,7 @@ private:
     /// Contact u's bodies parted: its springs reset.
     void apart(Contact& c, size_t u)
     {
-        if (!slices_.seam_particles.empty() && isSeamContact(c, u)) results_[u] = ContactResult{};
+        if (!slices_.seam_particles.empty() && isSeamContact(c, u)) results_[seamRank(u)] = ContactResult{};
         if (energy_on_) {
             // The springs' energy goes with the contact, booked to the slider, so that it leaves
             // the elastic total with a matching loss: the spring + dashpot reset leaves the
@@ -208,6 +209,12 @@ private:
     /// The seam particles' force and torque: gravity plus their contacts' results, in pair-list order.
     void sumSeams();
     void buildSlices();
+    /// Seam contact u's place in slices_.seam_contacts, and so in results_.
+    size_t seamRank(size_t u) const
+    {
+        const auto& list = slices_.seam_contacts;
+        return size_t(std::lower_bound(list.begin(), list.end(), uint32_t(u)) - list.begin());
+    }
     bool isSeamContact(const Contact& c, size_t u) const
     {
         return slices_.seam_slot[size_t(c.i)] >= 0 || (u < contacts_.particle.size() && slices_.seam_slot[size_t(c.j)] >= 0);
@@ -279,13 +286,16 @@ private:
         std::vector<size_t> particle_begin, pair_begin, wall_begin;  ///< per slice, then the ends
         std::vector<int32_t> seam_slot;              ///< per particle: its seam index, or -1
         std::vector<int32_t> seam_particles;         ///< in index order
-        /// Each seam particle's entries in pair-list order (2u + 1: contact u with it as the
-        /// second body; 2u: as the first), from seam_start[k] to seam_start[k + 1].
+        /// The contacts with a seam particle (pair-list entries u, ascending): theirs are the
+        /// results kept, results_[rank].
+        std::vector<uint32_t> seam_contacts;
+        /// Each seam particle's entries in pair-list order (2 rank + 1: seam contact `rank` with
+        /// it as the second body; 2 rank: as the first), from seam_start[k] to seam_start[k + 1].
         std::vector<int32_t> seam_start, seam_entries;
     };
     ContactSlices slices_;
     bool slices_dirty_ = true;
-    /// Per contact (pair list entry u) with a seam particle: the force on the second body and the
+    /// Per seam contact (ContactSlices::seam_contacts): the force on the second body and the
     /// torques on both.
     struct ContactResult {
         Vec2 force = Vec2::Zero();

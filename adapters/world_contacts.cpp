@@ -69,7 +69,7 @@ void World::contactForces()
 {
     if (slices_dirty_) buildSlices();
     const size_t slices = slices_.pair_begin.size() - 1;
-    if (!slices_.seam_particles.empty()) results_.resize(contacts_.particle.size() + contacts_.wall.size());
+    results_.resize(slices_.seam_contacts.size());
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds.
         parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) { polygons_->turn(p_, size_t(i)); });
@@ -302,7 +302,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
         // A seam particle's share waits for sumSeams; the other body's is added here, in
         // pair-list order (its slice owns all its contacts).
         const bool seam_j = kSeams && seam_slot[j] >= 0, seam_i = kSeams && !wall && seam_slot[i] >= 0;
-        if (seam_i || seam_j) results_[size_t(r.contact)] = out;
+        if (seam_i || seam_j) results_[seamRank(size_t(r.contact))] = out;
         if (!seam_j) {
             force_sum[j] += out.force;
             torque_sum[j] += out.torque_second;
@@ -365,6 +365,7 @@ void World::buildSlices()
         cs.wall_begin[s] = firstOf(contacts_.wall, cs.particle_begin[s]);
     }
     cs.seam_particles.clear();
+    cs.seam_contacts.clear();
     slices_dirty_ = false;
     if (slices == 1) return;
     // The seam particles: second bodies of pairs whose first is in an earlier slice (a few rows
@@ -402,6 +403,12 @@ void World::buildSlices()
     std::vector<int32_t> fill(cs.seam_start.begin(), cs.seam_start.end() - 1);
     for (const auto& list : entries)
         for (const auto& e : list) cs.seam_entries[size_t(fill[size_t(e.first)]++)] = e.second;
+    // Results are kept for the seam contacts only: the entries name them by their rank.
+    cs.seam_contacts.clear();
+    for (const int32_t e : cs.seam_entries) cs.seam_contacts.push_back(uint32_t(e >> 1));
+    std::sort(cs.seam_contacts.begin(), cs.seam_contacts.end());
+    cs.seam_contacts.erase(std::unique(cs.seam_contacts.begin(), cs.seam_contacts.end()), cs.seam_contacts.end());
+    for (int32_t& e : cs.seam_entries) e = int32_t(2 * seamRank(size_t(e >> 1)) + size_t(e & 1));
 }
 
 void World::sumSeams()
