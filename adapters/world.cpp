@@ -305,17 +305,10 @@ void World::findPairs()
         return broadphase_.leavingCircles(begin, end, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
                                           p_.vel.data(), dt_, particle_moved_.data());
     };
-    int left = 0;
-    if (!parallel()) {  // no region at all for one thread (parallel_for.h says why)
-        left = leaving(0, n);
-    } else {
-#pragma omp parallel num_threads(threads_) reduction(| : left)
-        {
-            const size_t t = size_t(omp_get_thread_num()), threads = size_t(omp_get_num_threads());
-            left |= leaving(n * t / threads, n * (t + 1) / threads);
-        }
-    }
-    if (left)
+    const int slices = parallel() ? threads_ : 1;
+    std::vector<uint8_t> left(static_cast<size_t>(slices));
+    parallelSlices(slices, parallel(), [&](size_t s) { left[s] = leaving(n * s / size_t(slices), n * (s + 1) / size_t(slices)); });
+    if (std::find(left.begin(), left.end(), 1) != left.end())
         for (size_t i = 0; i < p_.size(); ++i) {
             if (!particle_moved_[i]) continue;
             const Vec2 r(p_.radius[i], p_.radius[i]);
