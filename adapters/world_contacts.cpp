@@ -404,7 +404,6 @@ void World::buildSlices()
     for (const auto& list : entries)
         for (const auto& e : list) cs.seam_entries[size_t(fill[size_t(e.first)]++)] = e.second;
     // Results are kept for the seam contacts only: the entries name them by their rank.
-    cs.seam_contacts.clear();
     for (const int32_t e : cs.seam_entries) cs.seam_contacts.push_back(uint32_t(e >> 1));
     std::sort(cs.seam_contacts.begin(), cs.seam_contacts.end());
     cs.seam_contacts.erase(std::unique(cs.seam_contacts.begin(), cs.seam_contacts.end()), cs.seam_contacts.end());
