@@ -32,20 +32,37 @@ struct ClipVertex {
 /// never changes the answer). The face with the centroid furthest in front goes first.
 double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
 {
+    // The running best is kept in a register: read back from bound[], each step waited on the last.
     double bound[kMaxPolygonVertices];
     int first = 0;
+    double top = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < a.count; ++i) {
         bound[i] = a.n[i].dot(b.centre - a.v[i]);
-        if (bound[i] > bound[first]) first = i;
+        if (bound[i] > top) top = bound[i], first = i;
     }
-    double best = -std::numeric_limits<double>::infinity();
-    face = first;
-    const double behind = 0.999 * b.inradius;
-    for (int k = 0; k < a.count; ++k) {
-        const int i = first + k < a.count ? first + k : first + k - a.count;
-        if (bound[i] - behind < best) continue;
+    const auto separation = [&](int i) {
         double s = std::numeric_limits<double>::infinity();
         for (int j = 0; j < b.count; ++j) s = std::min(s, a.n[i].dot(b.v[j] - a.v[i]));
+        return s;
+    };
+    double best = separation(first);
+    face = first;
+    if (best > 0.0) return best;
+    // The faces that may still beat the first, as bits in the order they are visited (first + 1
+    // on): the best only grows, so a face skipped against the first's is skipped later too. Found
+    // without a branch per face; the profile's costliest line was that skip, mispredicted.
+    const double behind = 0.999 * b.inradius;
+    uint32_t left = 0;
+    for (int k = 1; k < a.count; ++k) {
+        const int i = first + k < a.count ? first + k : first + k - a.count;
+        left |= uint32_t(bound[i] - behind >= best) << k;
+    }
+    while (left != 0) {
+        const int k = __builtin_ctz(left);
+        left &= left - 1;
+        const int i = first + k < a.count ? first + k : first + k - a.count;
+        if (bound[i] - behind < best) continue;
+        const double s = separation(i);
         if (s > best || (s == best && i < face)) best = s, face = i;
         if (best > 0.0) break;
     }
@@ -132,8 +149,11 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
         const int face = f ? face_b : face_a;
         const auto against = [&](int i) { return ref.n[face].dot(inc.n[i]); };
         int i1 = 0;
-        for (int i = 1; i < inc.count; ++i)
-            if (against(i) < against(i1)) i1 = i;
+        double most = against(0);
+        for (int i = 1; i < inc.count; ++i) {
+            const double d = against(i);
+            if (d < most) most = d, i1 = i;
+        }
         const int prev = i1 > 0 ? i1 - 1 : inc.count - 1, next = i1 + 1 < inc.count ? i1 + 1 : 0;
         const bool prev_first = against(prev) <= against(next);
         for (const int edge : {i1, prev_first ? prev : next, prev_first ? next : prev}) {

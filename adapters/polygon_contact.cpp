@@ -212,11 +212,17 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPo
     const double reach = p.radius[i] + p.radius[j];
     if ((p.pos[j] - origin).squaredNorm() >= reach * reach) return ManifoldContact{};
     if (!p.isDisc(i) && !p.isDisc(j)) {
-        const Outline a = outlineOf(p, i, origin, t), b = outlineOf(p, j, origin, t);
+        // The frame's origin is i's centroid: i's turned vertices are its outline as they stand,
+        // and only j's are moved (no Outline copies: the profile's third largest cost).
+        const Pose& pa = t.poses[size_t(i)];
+        const Pose& pb = t.poses[size_t(j)];
+        const Vec2 d = p.pos[j] - origin;
+        Vec2 vb[kMaxPolygonVertices];
+        for (int k = 0; k < pb.count; ++k) vb[k] = d + pb.turned[k];
         // Box2D's tolerance for the reference face, in metres.
-        ManifoldContact out = collidePolygons({a.count, a.v, a.pose->normal, a.centre, a.inradius},
-                                              {b.count, b.v, b.pose->normal, b.centre, b.inradius},
-                                             0.1 * b2_linearSlop / s, axis);
+        ManifoldContact out = collidePolygons({pa.count, pa.turned, pa.normal, Vec2::Zero(), t.inradius[size_t(p.shape[i])]},
+                                              {pb.count, vb, pb.normal, d, t.inradius[size_t(p.shape[j])]},
+                                              0.1 * b2_linearSlop / s, axis);
         for (int k = 0; k < out.count; ++k) out.point[k] += origin;
         return out;
     }
