@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <malloc.h>
 #include <numeric>
 #include <fmt/format.h>
 #include <omp.h>
@@ -125,6 +126,12 @@ void World::rebuildPairs(const std::vector<Contact>& particle_history, const std
     contacts_.update(broadphase_, particle_proxy_, wall_proxy_, particle_moved_, wall_moved_,
                      [this](Contact& c, bool wall) { initContact(c, wall); });
     contacts_.restoreHistory(particle_history, wall_history);
+#ifdef __GLIBC__
+    // The tree grows by doubling and the fresh pairs are collected before the merge: glibc keeps
+    // such freed blocks in the heap (its mmap threshold rises as big blocks are freed), resident
+    // for the whole run. A million discs held 45 MB of them; they go back to the system.
+    malloc_trim(0);
+#endif
 }
 
 void World::addParticles(const Particles& more)

@@ -14,6 +14,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <time.h>
 #include <vector>
 
@@ -156,6 +157,10 @@ int main(int argc, char** argv)
                 std::getline(std::cin, line);
             }
             for (size_t k = 0; k < worlds.size(); ++k) {
+                // The last repeat's team spins before it sleeps (libgomp: GOMP_SPINCOUNT, some ms):
+                // that CPU time is not this repeat's. Short repeats of one thread read up to 1.7x
+                // their CPU time without this wait.
+                if (worlds.size() > 1) std::this_thread::sleep_for(std::chrono::milliseconds(50));
                 const auto t0 = std::chrono::steady_clock::now();
                 const double cpu0 = cpuSeconds();
                 for (int s = 0; s < steps; ++s) worlds[k]->step();
