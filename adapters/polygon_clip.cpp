@@ -40,10 +40,17 @@ double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
         bound[i] = a.n[i].dot(b.centre - a.v[i]);
         if (bound[i] > top) top = bound[i], first = i;
     }
+    // Two running minima, even and odd vertices: half the chain of dependent min operations
+    // (a minimum is exact, so the order does not change it).
     const auto separation = [&](int i) {
-        double s = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < b.count; ++j) s = std::min(s, a.n[i].dot(b.v[j] - a.v[i]));
-        return s;
+        double s0 = std::numeric_limits<double>::infinity(), s1 = s0;
+        int j = 0;
+        for (; j + 1 < b.count; j += 2) {
+            s0 = std::min(s0, a.n[i].dot(b.v[j] - a.v[i]));
+            s1 = std::min(s1, a.n[i].dot(b.v[j + 1] - a.v[i]));
+        }
+        if (j < b.count) s0 = std::min(s0, a.n[i].dot(b.v[j] - a.v[i]));
+        return std::min(s0, s1);
     };
     double best = separation(first);
     face = first;
