@@ -101,12 +101,14 @@ TEST_CASE("threads: out of range is refused")
 
 TEST_CASE("threads: a blow-up names the first particle gone non-finite, with one thread or two")
 {
-    // 1200 discs apart (above World::kParallelParticles); three spin non-finite, two in the first
-    // thread's half (a spin, not a velocity: a non-finite position would reach its neighbours
-    // through the broadphase). The lower index is named, whichever thread finds its own first.
+    // 1200 discs (above World::kParallelParticles) on a 10 mm grid: the first 600 apart, the rest
+    // touching their neighbours, so that the two threads' slices (as many contacts each) meet near
+    // 900. Three spin non-finite, two in the first slice and apart (a spin, not a velocity: a
+    // non-finite position would reach its neighbours through the broadphase). The lower index is
+    // named, whichever thread finds its own first.
     Particles p;
-    for (int k = 0; k < 1200; ++k) p.addDisc(Vec2(0.01 * (k % 40) + 0.005, 0.01 * (k / 40) + 0.005), 0.004, 3000);
-    p.omega[900] = INFINITY;
+    for (int k = 0; k < 1200; ++k) p.addDisc(Vec2(0.01 * (k % 40) + 0.005, 0.01 * (k / 40) + 0.005), k < 600 ? 0.004 : 0.00502, 3000);
+    p.omega[1100] = INFINITY;
     p.omega[400] = -INFINITY;
     p.omega[150] = std::nan("");
     for (int threads : {1, 2}) {
