@@ -75,7 +75,7 @@ void Box2dBroadphase::keepStayBox(int proxy, const Vec2& lo, const Vec2& hi)
                                   std::abs(t.upperBound.y)});
     const double eps = std::ldexp(size + r5, -20);
     const Vec2 centre = 0.5 * (lo + hi);
-    StayBox& box = stay_[size_t(proxy)];
+    StayBox& box = stay_[size_t(body_[size_t(proxy)])];
     for (int axis = 0; axis < 2; ++axis) {
         const double inner_lo = double(a.lowerBound(axis)) - double(t.lowerBound(axis));
         const double inner_hi = double(t.upperBound(axis)) - double(a.upperBound(axis));
@@ -94,8 +94,10 @@ void Box2dBroadphase::keepStayBox(int proxy, const Vec2& lo, const Vec2& hi)
 int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
 {
     const int proxy = tree_->CreateProxy(toBox2d(scale_, lo, hi), nullptr);
-    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1), stay_.resize(size_t(proxy) + 1);
+    if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1);
     body_[size_t(proxy)] = body;
+    if (isWall(body)) return proxy;
+    if (size_t(body) >= stay_.size()) stay_.resize(size_t(body) + 1);
     keepStayBox(proxy, lo, hi);
     return proxy;
 }
@@ -105,7 +107,7 @@ bool Box2dBroadphase::move(int proxy, const Vec2& lo, const Vec2& hi, const Vec2
     const b2Vec2 d(static_cast<float>(displacement.x() * scale_),
                    static_cast<float>(displacement.y() * scale_));
     const bool moved = tree_->MoveProxy(proxy, toBox2d(scale_, lo, hi), d);
-    if (moved) keepStayBox(proxy, lo, hi);
+    if (moved && !isWall(body_[size_t(proxy)])) keepStayBox(proxy, lo, hi);
     return moved;
 }
 
@@ -123,7 +125,7 @@ bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy,
     bool any = false;
     for (size_t i = begin; i < end; ++i) {
         // A centre in its stay box cannot have left (keepStayBox); NaN is not in it.
-        const float* b = stay[proxy[i]].bound;
+        const float* b = stay[i].bound;
         const Vec2& c = pos[i];
         if (c.x() >= double(b[0]) && c.y() >= double(b[1]) && c.x() <= double(b[2]) && c.y() <= double(b[3])) {
             moved[i] = 0;
@@ -153,6 +155,15 @@ void Box2dBroadphase::queryOverlaps(int proxy, OverlapFn fn, void* context) cons
 }
 
 void Box2dBroadphase::remove(int proxy) { tree_->DestroyProxy(proxy); }
+
+void Box2dBroadphase::renumberParticles(const std::vector<int>& proxy)
+{
+    const std::vector<StayBox> old = stay_;
+    for (size_t k = 0; k < proxy.size(); ++k) {
+        stay_[k] = old[size_t(body_[size_t(proxy[k])])];
+        body_[size_t(proxy[k])] = BodyRef(k);
+    }
+}
 
 bool Box2dBroadphase::fatOverlap(int a, int b) const
 {

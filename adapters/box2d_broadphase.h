@@ -45,15 +45,16 @@ public:
     /// Whether move() with these arguments would reinsert the body: Box2D's own test, read only,
     /// so that every body can be tested on all threads and only those that left are moved.
     bool leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const;
-    /// leaves() for the particles [begin, end) of arrays indexed by particle, each boxed by its
-    /// circle (centre pos[i], radius[i]; a polygon's bounding circle) and moving dt vel[i]:
-    /// moved[i] = 1 when it would be reinserted. One call per range, so that the test inlines
-    /// into the loop. Returns whether any would.
+    /// leaves() for the particles [begin, end) of arrays indexed by particle (particle i is
+    /// body i), each boxed by its circle (centre pos[i], radius[i]; a polygon's bounding circle)
+    /// and moving dt vel[i]: moved[i] = 1 when it would be reinserted. One call per range, so
+    /// that the test inlines into the loop. Returns whether any would.
     bool leavingCircles(size_t begin, size_t end, const int* proxy, const Vec2* pos, const double* radius,
                       const Vec2* vel, double dt, uint8_t* moved) const;
     void remove(int proxy);
-    /// Points a proxy at another body (the particles were renumbered); the tree is unchanged.
-    void setBody(int proxy, BodyRef body) { body_[size_t(proxy)] = body; }
+    /// The particles were renumbered: particle k is now the body of proxy[k] (it was that proxy's
+    /// body before). The tree is unchanged; the stay boxes go with their bodies.
+    void renumberParticles(const std::vector<int>& proxy);
     /// Empties the tree.
     void clear();
 
@@ -74,11 +75,12 @@ private:
     using OverlapFn = void (*)(void* context, BodyRef other);
     void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
-    /// Where a body's centre may go, in metres, while the tree's fat box certainly keeps it (the
-    /// tight box inside, the fat box not 4 margins too big), set at each insertion: x low, y low,
-    /// x high, y high, rounded inwards to float (a proxy id runs to twice the bodies: 16 bytes,
-    /// not 32). leavingCircles reads these per body, and Box2D's own test (a 48-byte tree node)
-    /// only for a centre outside them.
+    /// Where a particle's centre may go, in metres, while the tree's fat box certainly keeps it
+    /// (the tight box inside, the fat box not 4 margins too big), set at each insertion: x low,
+    /// y low, x high, y high, rounded inwards to float (16 bytes, not 32). leavingCircles reads
+    /// these in particle order, and Box2D's own test (a 48-byte tree node) only for a centre
+    /// outside them. Kept per particle, not per proxy: proxy ids run to twice the bodies (the
+    /// tree's inner nodes share the id space), so per proxy they cost 32 bytes a particle.
     struct StayBox {
         float bound[4];
     };
@@ -88,7 +90,7 @@ private:
     double scale_;
     std::unique_ptr<Tree> tree_;
     std::vector<BodyRef> body_;  ///< per proxy id (Box2D's user data cannot be changed)
-    std::vector<StayBox> stay_;  ///< per proxy id (kept in add and move)
+    std::vector<StayBox> stay_;  ///< per particle (kept in add and move; walls have none)
 };
 
 } // namespace oh

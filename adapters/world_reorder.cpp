@@ -48,10 +48,8 @@ void World::reorderAlongCurve()
     const std::vector<int32_t> new_index = permuteParticles(order);
     // The tree keeps its proxies (a rebuild costs as much as many steps): each names its body anew.
     const std::vector<int> old_proxy = particle_proxy_;
-    for (size_t k = 0; k < order.size(); ++k) {
-        particle_proxy_[k] = old_proxy[size_t(order[k])];
-        broadphase_.setBody(particle_proxy_[k], BodyRef(k));
-    }
+    for (size_t k = 0; k < order.size(); ++k) particle_proxy_[k] = old_proxy[size_t(order[k])];
+    broadphase_.renumberParticles(particle_proxy_);
     contacts_.renumber(new_index);
     contact_energy_.clear();  // its entries belonged to the old lists, as after a restore
     slices_dirty_ = true;

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <random>
+#include <vector>
 
 #include "box2d_broadphase.h"
 
@@ -20,9 +21,14 @@ TEST_CASE("leaves() and leavingCircles() give MoveProxy's decision: still inside
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> step(-1.0, 1.0);
         int agree = 0, reinserted = 0, kept = 0;
+        // Arrays indexed by particle, as the World's: leavingCircles reads particle i's stay box.
+        std::vector<int> proxies(20);
+        std::vector<Vec2> centres(20), moves(20);
+        std::vector<double> radii(20, r);
+        std::vector<uint8_t> flags(20, 2);
         for (int body = 0; body < 20; ++body) {
             Vec2 c(offset + 0.01 * body, offset + 0.2);
-            const int proxy = bp.add(body, c - Vec2(r, r), c + Vec2(r, r));
+            const int proxy = proxies[size_t(body)] = bp.add(body, c - Vec2(r, r), c + Vec2(r, r));
             for (int k = 0; k < 400; ++k) {
                 // Small jitter most of the time; now and then a fast move (a displacement that
                 // fattens the box along the motion), then stops that let the fat box outgrow the
@@ -33,9 +39,11 @@ TEST_CASE("leaves() and leavingCircles() give MoveProxy's decision: still inside
                 const Vec2 lo = c - Vec2(r, r), hi = c + Vec2(r, r);
                 const bool predicted = bp.leaves(proxy, lo, hi, d);
                 // The range form World::findPairs calls, on this one body (displacement 1 s x d).
-                uint8_t in_range = 2;
-                const bool any = bp.leavingCircles(0, 1, &proxy, &c, &r, &d, 1.0, &in_range);
-                if (in_range != predicted || any != predicted) FAIL_CHECK("body ", body, " move ", k, ": leavingCircles differs");
+                const size_t b = size_t(body);
+                centres[b] = c, moves[b] = d, flags[b] = 2;
+                const bool any = bp.leavingCircles(b, b + 1, proxies.data(), centres.data(), radii.data(), moves.data(), 1.0,
+                                                   flags.data());
+                if (flags[b] != predicted || any != predicted) FAIL_CHECK("body ", body, " move ", k, ": leavingCircles differs");
                 const bool moved = bp.move(proxy, lo, hi, d);
                 agree += predicted == moved;
                 (moved ? reinserted : kept) += 1;
