@@ -99,3 +99,24 @@ TEST_CASE("leavingCircles: at the fat box's edges, where floats round, still Box
     CHECK(left > 300000);
     CHECK(stayed > 300000);
 }
+
+TEST_CASE("leavingCircles after renumberParticles: each particle's stay box goes with it")
+{
+    // Two bodies 3 margins apart, renumbered (World::reorderAlongCurve); the one now first moves
+    // onto the other's old place: it left its own fat box, though its centre lies in the other's
+    // stay box. Read through the other's stay box, the fast path would answer "stays".
+    const double skin = 1e-3, r = 3e-3;
+    Box2dBroadphase bp(skin);
+    const Vec2 a(0.1, 0.1), b = a + Vec2(3 * skin, 0), rr(r, r);
+    const int proxy_a = bp.add(0, a - rr, a + rr), proxy_b = bp.add(1, b - rr, b + rr);
+    const std::vector<int> proxy = {proxy_b, proxy_a};  // b is particle 0 now, a particle 1
+    bp.renumberParticles(proxy);
+    const std::vector<Vec2> centre = {a, a}, still = {Vec2::Zero(), Vec2::Zero()};
+    const std::vector<double> radius = {r, r};
+    std::vector<uint8_t> moved = {2, 2};
+    REQUIRE(bp.leaves(proxy_b, a - rr, a + rr, Vec2::Zero()));
+    REQUIRE_FALSE(bp.leaves(proxy_a, a - rr, a + rr, Vec2::Zero()));
+    CHECK(bp.leavingCircles(0, 2, proxy.data(), centre.data(), radius.data(), still.data(), 1.0, moved.data()));
+    CHECK(moved[0] == 1);
+    CHECK(moved[1] == 0);
+}
