@@ -108,6 +108,7 @@ void World::rebuildPairs(const std::vector<Contact>& particle_history, const std
     contact_energy_.clear();  // its entries belonged to the old lists
     slices_dirty_ = true;
     polygons_ = std::make_unique<Box2dPolygons>(p_, broadphase_.unitsPerMetre());
+    polygons_now_ = size_t(std::count_if(p_.shape.begin(), p_.shape.end(), [](int32_t s) { return s >= 0; }));
     broadphase_.clear();
     particle_proxy_.resize(p_.size());
     particle_moved_.assign(p_.size(), 1);

@@ -88,6 +88,8 @@ public:
     /// Steps until time() >= t_end_s (at least the steps that fit).
     void advanceTo(double t_end_s);
 
+    /// The threads a step runs on now: WorldDef::threads, or 1 below kParallelWork.
+    int stageThreads() const { return parallel() ? threads_ : 1; }
     double time() const { return time_s_; }
     int64_t stepCount() const { return step_; }
     double timeStep() const { return dt_; }
@@ -271,10 +273,13 @@ private:
     std::vector<uint8_t> particle_moved_, wall_moved_;
     ContactList contacts_;
     int threads_ = 1;
-    /// Below this many particles the stages stay on one thread even when threads > 1: a team's
-    /// start and barriers cost more than the work (on a busy machine, far more).
-    static constexpr size_t kParallelParticles = 1000;
-    bool parallel() const { return threads_ > 1 && p_.size() >= kParallelParticles; }
+    /// Below this much work a step stays on one thread even when threads > 1, in discs (a polygon
+    /// counts kPolygonWork): a team's start and barriers cost about what a one-thread step of 2100
+    /// discs or 350 polygons earns back (2 cores, README "Speed"); on a busy machine, far more.
+    static constexpr size_t kParallelWork = 2500;
+    static constexpr size_t kPolygonWork = 6;  ///< a polygon's step against a disc's, packed (1/0.17)
+    size_t polygons_now_ = 0;  ///< polygons among the particles (rebuildPairs)
+    bool parallel() const { return threads_ > 1 && p_.size() + (kPolygonWork - 1) * polygons_now_ >= kParallelWork; }
     /// The contact stage cut by particles (world_contacts.cpp): slice s owns a range of particles
     /// (as many contacts in each slice), and the pairs and wall contacts whose first particle is
     /// one of them (the lists are sorted by it), and adds their forces straight into its own

@@ -35,8 +35,8 @@ def rel(a, b):
     return abs(a / b - 1)
 
 
-# Two thread counts side by side, above World::kParallelParticles (1000) so that both run.
-r = bench("--particles", "1200", "--settle", "0.01", "--steps", "20", "--repeats", "3", "--threads", "1,2",
+# Two thread counts side by side, above World::kParallelWork (2500 discs) so that both run.
+r = bench("--particles", "2600", "--settle", "0.01", "--steps", "20", "--repeats", "3", "--threads", "1,2",
           "--markdown")
 check(r.returncode == 0, f"orehold_bench exits 0 ({r.returncode}: {r.stderr.strip()[-300:]})")
 check("all thread counts ended in the same state, bit for bit" in r.stdout, "threads 1 and 2 end in the same state")
@@ -46,7 +46,7 @@ for m in re.finditer(r"repeat (\d+), threads (\d+): (\d+) particles x (\d+) step
     n, steps, wall, cpu, rate, rate_cpu = int(m[3]), int(m[4]), float(m[5]), float(m[6]), float(m[7]), float(m[8])
     reps.setdefault(int(m[2]), []).append((rate, rate_cpu))
     # The times are printed to 6 decimals, the rates to 5 digits: the rates they give agree to that.
-    check(n == 1200 and steps == 20, f"repeat {m[1]}/{m[2]}: 1200 particles x 20 steps")
+    check(n == 2600 and steps == 20, f"repeat {m[1]}/{m[2]}: 2600 particles x 20 steps")
     check(rel(rate, n * steps / wall) < 1e-6 / wall + 1e-4, f"repeat {m[1]}/{m[2]}: rate {rate:.4e} = N steps / wall")
     check(rel(rate_cpu, n * steps / cpu) < 1e-6 / cpu + 1e-4, f"repeat {m[1]}/{m[2]}: {rate_cpu:.4e} = N steps / CPU")
 check(sorted(reps) == [1, 2] and all(len(v) == 3 for v in reps.values()), "3 repeats of each thread count")
@@ -58,12 +58,12 @@ for row in rows:
     if len(f) != 14:
         continue
     t = int(f[4])
-    check(f[:4] == ["box", "disc", "paper", "1200"], f"row names the case: {f[:4]}")
+    check(f[:4] == ["box", "disc", "paper", "2600"], f"row names the case: {f[:4]}")
     wall, cpu = [x[0] for x in reps.get(t, [])], [x[1] for x in reps.get(t, [])]
     for col, want in ((6, median(wall)), (7, min(wall)), (8, max(wall)), (9, median(cpu)), (10, min(cpu)), (11, max(cpu))):
         check(rel(float(f[col]), want) < 6e-3, f"threads {t}: column {col} {f[col]} = {want:.4g} from the repeats")
     peak, per = float(f[12]), float(f[13])
-    check(0 < per < peak * 1048576 / 1200, f"threads {t}: {per} bytes per particle, below peak RSS / particles")
+    check(0 < per < peak * 1048576 / 2600, f"threads {t}: {per} bytes per particle, below peak RSS / particles")
     check(float(f[5]) >= 0, "contacts per particle")
 
 # The wide case: 3 settled boxes side by side, in bands bottom up, each band left to right.

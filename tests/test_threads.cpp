@@ -70,7 +70,7 @@ void checkSameRun(const World& one, const World& many)
 
 TEST_CASE("threads: the slices and their seams add what one slice adds, in the same order")
 {
-    // 90 particles: below World::kParallelParticles, so two threads' slices run on one thread.
+    // 90 particles: below World::kParallelWork, so two threads' slices run on one thread.
     for (const std::string rolling : {"paper_reduced", "epsd"}) {
         CAPTURE(rolling);
         const World one = pouringMixture(1, rolling, 90, 0.1, 0.05);
@@ -81,12 +81,35 @@ TEST_CASE("threads: the slices and their seams add what one slice adds, in the s
 
 TEST_CASE("one, two and three threads give the same run bit for bit")
 {
+    // 733 discs and 367 hexagons: 2935 discs' work, above World::kParallelWork, so the threads run.
     const World one = pouringMixture(1, "epsd", 1100, 0.6, 0.06);
     REQUIRE(one.contacts().touchingCount() > 200);
     for (int threads : {2, 3}) {
         CAPTURE(threads);
         checkSameRun(one, pouringMixture(threads, "epsd", 1100, 0.6, 0.06));
     }
+}
+
+TEST_CASE("threads: a step goes on the threads from 2500 discs' work, a polygon counting 6")
+{
+    // A team's barriers cost about a one-thread step of 2100 discs on 2 cores (README, Speed).
+    const auto stageThreads = [](int discs, int hexagons) {
+        Particles p;
+        for (int k = 0; k < discs + hexagons; ++k) {
+            const Vec2 at(0.01 * (k % 100) + 0.005, 0.01 * (k / 100) + 0.005);
+            k < discs ? p.addDisc(at, 0.004, 3000) : p.addPolygon(at, regularPolygon(6, 0.004, 0.0), 3000);
+        }
+        WorldDef def;
+        def.threads = 2;
+        return World(def, std::move(p), {}).stageThreads();
+    };
+    CHECK(stageThreads(1000, 0) == 1);
+    CHECK(stageThreads(2499, 0) == 1);
+    CHECK(stageThreads(2500, 0) == 2);
+    CHECK(stageThreads(0, 416) == 1);  // 2496
+    CHECK(stageThreads(0, 417) == 2);  // 2502
+    CHECK(stageThreads(1900, 100) == 2);  // 2500
+    CHECK(stageThreads(1900, 99) == 1);
 }
 
 TEST_CASE("threads: out of range is refused")
@@ -101,14 +124,14 @@ TEST_CASE("threads: out of range is refused")
 
 TEST_CASE("threads: a blow-up names the first particle gone non-finite, with one thread or two")
 {
-    // 1200 discs (above World::kParallelParticles) on a 10 mm grid: the first 600 apart, the rest
+    // 2600 discs (above World::kParallelWork) on a 10 mm grid: the first 1300 apart, the rest
     // touching their neighbours, so that the two threads' slices (as many contacts each) meet near
-    // 900. Three spin non-finite, two in the first slice and apart (a spin, not a velocity: a
+    // 1950. Three spin non-finite, two in the first slice and apart (a spin, not a velocity: a
     // non-finite position would reach its neighbours through the broadphase). The lower index is
     // named, whichever thread finds its own first.
     Particles p;
-    for (int k = 0; k < 1200; ++k) p.addDisc(Vec2(0.01 * (k % 40) + 0.005, 0.01 * (k / 40) + 0.005), k < 600 ? 0.004 : 0.00502, 3000);
-    p.omega[1100] = INFINITY;
+    for (int k = 0; k < 2600; ++k) p.addDisc(Vec2(0.01 * (k % 40) + 0.005, 0.01 * (k / 40) + 0.005), k < 1300 ? 0.004 : 0.00502, 3000);
+    p.omega[2300] = INFINITY;
     p.omega[400] = -INFINITY;
     p.omega[150] = std::nan("");
     for (int threads : {1, 2}) {
