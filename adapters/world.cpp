@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <malloc.h>
 #include <numeric>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <fmt/format.h>
 #include <omp.h>
 
