@@ -1,8 +1,6 @@
 // The pair lists' memory (README.md, "Speed"): a list that grows takes a quarter of headroom,
 // not std::vector's doubling, and the new pairs are merged in without a second copy of the list.
 // At 1M discs the lists are the largest item (2.5 pairs of 112 bytes per disc).
-#include <fstream>
-#include <string>
 #include <vector>
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -10,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include "packing.h"
+#include "run/process_status.h"
 #include "world.h"
 
 using namespace oh;
@@ -87,17 +86,6 @@ TEST_CASE("adding particles keeps the springs of the contacts already there")
 }
 
 #ifdef __GLIBC__
-namespace {
-/// VmRSS of this process, bytes.
-double residentBytes()
-{
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmRSS:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
-    return 0;
-}
-} // namespace
-
 TEST_CASE("contact memory: a large world built leaves no freed megabytes resident in the heap")
 {
     // The tree's doubling and the fresh-pair scratch freed blocks that glibc kept resident in its
@@ -109,9 +97,9 @@ TEST_CASE("contact memory: a large world built leaves no freed megabytes residen
     fill.count = 140000;
     const World w(WorldDef{}, latticeFill(fill, SizeDistributionDef{}), boxWalls(8.0, 2.0, false));
     REQUIRE(w.contacts().particle.size() > 100000);
-    const double before = residentBytes();
+    const double before = processStatusBytes("VmRSS:");
     malloc_trim(0);
-    const double released = before - residentBytes();
+    const double released = before - processStatusBytes("VmRSS:");
     CAPTURE(before);
     CHECK(released < 5e5);  // without the World's trim: 6 MB
 }

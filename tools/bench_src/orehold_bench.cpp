@@ -21,6 +21,7 @@
 #include "bench_case.h"
 #include "errors.h"
 #include "output/atomic_file.h"
+#include "run/process_status.h"
 #include "output/csv_writer.h"
 
 namespace {
@@ -32,16 +33,6 @@ double cpuSeconds()
     timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// A line "Key:   N kB" of /proc/self/status, bytes. VmHWM, not getrusage's ru_maxrss: that keeps
-// the parent's peak across exec (a bench started by python would report python's).
-double statusBytes(const char* key)
-{
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind(key, 0) == 0) return 1024.0 * std::stod(line.substr(std::strlen(key)));
-    throw std::runtime_error(fmt::format("/proc/self/status has no {}", key));
 }
 
 struct Spread {
@@ -66,7 +57,7 @@ bool sameState(const oh::Particles& a, const oh::Particles& b)
 int main(int argc, char** argv)
 {
     using namespace oh;
-    const double rss_at_start = statusBytes("VmRSS:");
+    const double rss_at_start = processStatusBytes("VmRSS:");
     BenchCase c;
     std::string case_name = "box", write_particles;
     int steps = 20000, repeats = 3;
@@ -126,7 +117,7 @@ int main(int argc, char** argv)
             world = std::make_unique<World>(benchWorldDef(c, threads[0]), std::move(box_particles), benchWalls(c.copies));
             world->restore(time_s, steps_done, std::move(tiled.particles), tiled.springs.particle, tiled.springs.wall);
             fmt::print("tiles: {} x {} touching contacts carried over with their springs; set-up peak RSS {:.1f} MiB\n",
-                       c.copies, box_touching, statusBytes("VmHWM:") / 1048576);
+                       c.copies, box_touching, processStatusBytes("VmHWM:") / 1048576);
         }
         // The tiling's scratch (the tiled copy and its springs, freed above) is not the stepping
         // world's memory: the peak counts from here (proc(5), clear_refs: 5 resets VmHWM).
@@ -134,7 +125,7 @@ int main(int argc, char** argv)
         world->step(); // contact lists and tree built: the memory of the stepping world
         if (c.copies > 1) fmt::print("wide bed: {} touching contacts after its first step\n", world->contacts().touchingCount());
         const double n = double(world->particles().size());
-        const double peak = statusBytes("VmHWM:");
+        const double peak = processStatusBytes("VmHWM:");
         const ContactList& pairs = world->contacts();
         fmt::print("pair lists: {:.3f} pairs per particle of {} bytes, room for {:.3f}\n",
                    double(pairs.particle.size() + pairs.wall.size()) / n, sizeof(Contact),
