@@ -18,7 +18,7 @@ struct Contact {
     double c_t = 0;     ///< tangential dashpot of this pair, N s/m per metre
     double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
     uint32_t feature[2] = {0, 0}; ///< Box2D contact feature of each point (polygons), to carry xi
-    // The small fields share one 8-byte slot (the struct is 112 bytes, not 120: memory per pair).
+    // The small fields share one 8-byte slot (no padding: memory per pair).
     uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with c_n
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
     bool touching = false;
@@ -29,15 +29,22 @@ struct Contact {
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
     double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
-    Vec2 normal = Vec2::Zero(); ///< from i (the wall) towards j (the particle)
+};
+static_assert(sizeof(Contact) == 80, "Contact has padding");
+
+/// A particle-wall contact also keeps where and along what it pushed, for the wall sensors and
+/// the output. A particle pair does not: nothing reads it, and at a million discs the two
+/// vectors were 85 of the 556 bytes a particle (README "Speed").
+struct WallContact : Contact {
+    Vec2 normal = Vec2::Zero(); ///< from the wall towards the particle
     Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
 };
-static_assert(sizeof(Contact) == 112, "Contact has padding");
+static_assert(sizeof(WallContact) == 112, "WallContact has padding");
 
 class ContactList {
 public:
     std::vector<Contact> particle; ///< particle-particle pairs
-    std::vector<Contact> wall;     ///< particle-wall pairs
+    std::vector<WallContact> wall; ///< particle-wall pairs
 
     /// Drops pairs whose fat AABBs parted and adds new ones, looking only at bodies that the
     /// broadphase reinserted. particle_proxy / wall_proxy map bodies to proxies (-1: not in the
@@ -49,7 +56,7 @@ public:
 
     /// Copies the springs (xi, theta_r) and last forces of saved touching contacts onto the
     /// matching pairs of this list (both sorted by (i, j)). Throws if one has no match.
-    void restoreHistory(const std::vector<Contact>& saved_particle, const std::vector<Contact>& saved_wall);
+    void restoreHistory(const std::vector<Contact>& saved_particle, const std::vector<WallContact>& saved_wall);
 
     /// Forgets every pair with wall w (the wall was removed).
     void dropWall(int w);
@@ -61,7 +68,7 @@ public:
     size_t touchingCount() const;
 
 private:
-    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 112.
+    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 80.
     struct PairKey {
         int32_t i, j;
     };
@@ -72,13 +79,14 @@ private:
     /// init(c, wall), in one pass from the back: no second copy of the list. A list that must
     /// grow gets a quarter of headroom, not std::vector's doubling (fresh pages of the headroom
     /// cost no memory until pairs fill them).
-    template <class Init>
-    static void mergeFresh(std::vector<Contact>& list, std::vector<PairKey>& fresh, bool wall, Init& init);
+    template <class Record, class Init>
+    static void mergeFresh(std::vector<Record>& list, std::vector<PairKey>& fresh, bool wall, Init& init);
     static bool byPair(const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; }
     /// Whether the sorted list holds the pair (i, j): a binary search, no per-pair index to keep.
-    static bool holds(const std::vector<Contact>& list, int32_t i, int32_t j)
+    template <class Record>
+    static bool holds(const std::vector<Record>& list, int32_t i, int32_t j)
     {
-        Contact probe;
+        Record probe;
         probe.i = i, probe.j = j;
         return std::binary_search(list.begin(), list.end(), probe, byPair);
     }
@@ -93,14 +101,14 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
     // Stale pairs: only a reinserted body can have parted from a partner. Order is kept, so the
     // force sums run in the same order on every run (reproducibility).
     bool changed = false;
-    auto prune = [&](std::vector<Contact>& list, bool with_wall) {
+    auto prune = [&](auto& list, bool with_wall) {
         size_t out = 0;
         for (size_t k = 0; k < list.size(); ++k) {
-            const Contact& c = list[k];
+            const auto& c = list[k];
             const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
             const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
             if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) continue;
-            if (out != k) list[out] = c;  // a 112-byte record: not copied onto itself
+            if (out != k) list[out] = c;  // an 80- or 112-byte record: not copied onto itself
             ++out;
         }
         changed |= out != list.size();
@@ -121,7 +129,7 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             BodyRef a = self, b = other;
             if (isWall(a) || (!isWall(b) && b < a)) std::swap(a, b);
             const PairKey key{a, isWall(b) ? wallIndex(b) : b};
-            if (holds(isWall(b) ? wall : particle, key.i, key.j)) return;
+            if (isWall(b) ? holds(wall, key.i, key.j) : holds(particle, key.i, key.j)) return;
             (isWall(b) ? fresh_wall : fresh_particle).push_back(key);
         });
     };
@@ -135,8 +143,8 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
     return changed;
 }
 
-template <class Init>
-void ContactList::mergeFresh(std::vector<Contact>& list, std::vector<PairKey>& fresh, bool wall, Init& init)
+template <class Record, class Init>
+void ContactList::mergeFresh(std::vector<Record>& list, std::vector<PairKey>& fresh, bool wall, Init& init)
 {
     if (fresh.empty()) return;
     const auto keyLess = [](const PairKey& a, const PairKey& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; };
@@ -152,9 +160,9 @@ void ContactList::mergeFresh(std::vector<Contact>& list, std::vector<PairKey>& f
             list[--out] = list[--old];
             continue;
         }
-        Contact c;
+        Record c;
         c.i = key.i, c.j = key.j;
-        init(c, wall);
+        init(static_cast<Contact&>(c), wall);
         list[--out] = c;
         --k;
     }

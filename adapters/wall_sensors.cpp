@@ -54,7 +54,7 @@ void WallSensors::reset(double t_s)
 void WallSensors::observe(const World& world)
 {
     ++steps_;
-    for (const Contact& c : world.contacts().wall) {
+    for (const WallContact& c : world.contacts().wall) {
         if (!c.touching) continue;
         const WallState& w = world.wallStates()[c.j];
         // Force of the particle on the wall: minus the contact force on the particle.

@@ -102,7 +102,7 @@ void World::setRotationLimits(size_t first)
         p_.m_lim[i] = isParticleCap(law_.rolling) && p_.isDisc(i) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
 }
 
-void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history)
+void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<WallContact>& wall_history)
 {
     // The old lists go first, so that they and the new tree are never held at once; the history
     // must therefore not be the World's own lists (callers move them out first).
@@ -154,7 +154,8 @@ void World::addParticles(const Particles& more)
     checkTimeStep();
     setRotationLimits(first);
     // The settled bed keeps its springs: moved out, since rebuildPairs empties the lists first.
-    const std::vector<Contact> particle_history = std::move(contacts_.particle), wall_history = std::move(contacts_.wall);
+    const std::vector<Contact> particle_history = std::move(contacts_.particle);
+    const std::vector<WallContact> wall_history = std::move(contacts_.wall);
     rebuildPairs(particle_history, wall_history);
 }
 
@@ -180,9 +181,9 @@ void World::removeParticles(const std::vector<uint8_t>& remove)
     forEachParticleArray(p_, p_, [&](auto& a, const auto&) { compact(a); });
     compact(ids_);
     // The index map is monotone, so the lists stay sorted by (i, j).
-    auto remap = [&](std::vector<Contact> list, bool wall) {
+    auto remap = [&](auto list, bool wall) {
         size_t out = 0;
-        for (Contact& c : list) {
+        for (auto& c : list) {
             if (new_index[c.i] < 0 || (!wall && new_index[c.j] < 0)) continue;
             c.i = new_index[c.i];
             if (!wall) c.j = new_index[c.j];
@@ -195,7 +196,7 @@ void World::removeParticles(const std::vector<uint8_t>& remove)
 }
 
 void World::restore(double time_s, int64_t step, Particles particles,
-                    const std::vector<Contact>& particle_contacts, const std::vector<Contact>& wall_contacts)
+                    const std::vector<Contact>& particle_contacts, const std::vector<WallContact>& wall_contacts)
 {
     time_s_ = time_s;
     step_ = step;

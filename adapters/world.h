@@ -140,7 +140,7 @@ public:
     /// Puts the world in a saved state: clock, particles (all arrays), contact springs.
     /// The contact lists must be sorted by (i, j), as contacts() keeps them.
     void restore(double time_s, int64_t step, Particles particles,
-                 const std::vector<Contact>& particle_contacts, const std::vector<Contact>& wall_contacts);
+                 const std::vector<Contact>& particle_contacts, const std::vector<WallContact>& wall_contacts);
 
 private:
     void kickDrift();
@@ -248,7 +248,7 @@ private:
     /// Refuses particles whose material is not in the law's list (or is the default wall's).
     void checkMaterials(const Particles& p) const;
     /// Rebuilds the tree and pair lists from scratch, then lays the saved springs back on.
-    void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<Contact>& wall_history);
+    void rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<WallContact>& wall_history);
     /// Stops the run: particle i overlaps particle `other` (or wall `wall` when other < 0).
     [[noreturn]] void overlapBlowUp(int i, double overlap, double r, int other, int wall) const;
 

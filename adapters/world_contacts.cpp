@@ -132,7 +132,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
     const BodyArrays b(p_);
     const double max_overlap = max_overlap_fraction_;
     Contact* const pairs = contacts_.particle.data();
-    Contact* const walls = contacts_.wall.data();
+    WallContact* const walls = contacts_.wall.data();
     size_t count = 0;
     for (size_t u = begin; u < std::min(end, n_pair); ++u) {
         Contact& c = pairs[u];
@@ -237,7 +237,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
     // By local pointer: an Eigen store or a byte store may alias anything, and would make the
     // compiler reload every array's address at each point.
     Contact* const pairs = contacts_.particle.data();
-    Contact* const walls = contacts_.wall.data();
+    WallContact* const walls = contacts_.wall.data();
     const size_t n_pair = contacts_.particle.size();
     const Vec2* const pos = p_.pos.data();
     Vec2* const force_sum = p_.force.data();
@@ -282,12 +282,15 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
         c.sliding |= r.sliding;
         c.xi[r.k] = r.xi;
         c.feature[r.k] = r.feature;
-        centre += r.f_n * r.point;
+        if (wall) centre += r.f_n * r.point;
         if (r.k + 1 < r.count) continue;
         // The manifold's last point: the contact's resultant is complete, then its rolling resistance.
         c.points = r.count;
-        c.normal = r.normal;
-        c.point = r.count > 1 && c.f_n > 0 ? Vec2(centre / c.f_n) : r.point;
+        if (wall) {
+            WallContact& wc = walls[size_t(r.contact) - n_pair];
+            wc.normal = r.normal;
+            wc.point = r.count > 1 && c.f_n > 0 ? Vec2(centre / c.f_n) : r.point;
+        }
         c.touching = true;
         out.touching = 1;
         if (rolling && p_.isDisc(j) && (wall || p_.isDisc(i))) {
@@ -343,7 +346,7 @@ void World::buildSlices()
     const size_t np = p_.size(), n_pair = contacts_.particle.size();
     const size_t slices = threads_ > 1 ? std::min(size_t(threads_), np) : 1;
     ContactSlices& cs = slices_;
-    const auto firstOf = [](const std::vector<Contact>& list, size_t p) {
+    const auto firstOf = [](const auto& list, size_t p) {
         return size_t(std::partition_point(list.begin(), list.end(), [p](const Contact& c) { return size_t(c.i) < p; }) -
                       list.begin());
     };

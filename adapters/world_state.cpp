@@ -11,7 +11,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-3";
+constexpr char kMagic[16] = "orehold-state-4";  // 4: wall contacts alone keep normal and point
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -120,17 +120,18 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.shapes, UINT64_MAX, "shapes");
     r.getArray(p.material, n, "material");
     checkParticles(p, source);
-    std::vector<Contact> pc, wc;
+    std::vector<Contact> pc;
+    std::vector<WallContact> wc;
     r.getArray(pc, UINT64_MAX, "particle contacts");
     r.getArray(wc, UINT64_MAX, "wall contacts");
     for (const Contact& c : pc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || uint64_t(c.j) >= n)
             throw InputError(fmt::format("{}: contact with a particle out of range", source));
-    for (const Contact& c : wc)
+    for (const WallContact& c : wc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || size_t(c.j) >= w.walls().size())
             throw InputError(fmt::format("{}: wall contact out of range (scenario changed?)", source));
-    for (const std::vector<Contact>* list : {&pc, &wc})
-        for (const Contact& c : *list) checkContact(c, source);
+    for (const Contact& c : pc) checkContact(c, source);
+    for (const WallContact& c : wc) checkContact(c, source);
     const EnergyBalance energy = r.get<EnergyBalance>();
     const double* terms = reinterpret_cast<const double*>(&energy);
     for (size_t k = 0; k < sizeof energy / sizeof(double); ++k)

@@ -25,7 +25,8 @@ World collapsingLattice()
     return World(def, latticeFill(fill, SizeDistributionDef{}), boxWalls(0.2, 0.45, false));
 }
 
-bool strictlySorted(const std::vector<Contact>& list)
+template <class Record>
+bool strictlySorted(const std::vector<Record>& list)
 {
     for (size_t k = 1; k < list.size(); ++k)
         if (!(list[k - 1].i < list[k].i || (list[k - 1].i == list[k].i && list[k - 1].j < list[k].j))) return false;
@@ -37,11 +38,13 @@ bool strictlySorted(const std::vector<Contact>& list)
 TEST_CASE("contact memory: a fresh world's pair lists hold their pairs and a quarter more, no doubling")
 {
     const World w = collapsingLattice();
-    for (const std::vector<Contact>* list : {&w.contacts().particle, &w.contacts().wall}) {
-        REQUIRE(list->size() > 10);
-        CHECK(list->capacity() == list->size() + list->size() / 4);
-        CHECK(strictlySorted(*list));
-    }
+    const auto check = [](const auto& list) {
+        REQUIRE(list.size() > 10);
+        CHECK(list.capacity() == list.size() + list.size() / 4);
+        CHECK(strictlySorted(list));
+    };
+    check(w.contacts().particle);
+    check(w.contacts().wall);
 }
 
 TEST_CASE("contact memory: after the lattice collapses the lists stay within 1.5 times their size")
@@ -62,27 +65,30 @@ TEST_CASE("adding particles keeps the springs of the contacts already there")
     // (the lists used to be emptied before their history was read back).
     World w = collapsingLattice();
     w.advanceTo(0.05);
-    const std::vector<Contact> before = w.contacts().particle, before_wall = w.contacts().wall;
+    const std::vector<Contact> before = w.contacts().particle;
+    const std::vector<WallContact> before_wall = w.contacts().wall;
     size_t loaded = 0;
     for (const Contact& c : before) loaded += c.xi[0] != 0.0;
     REQUIRE(loaded > 10);
     Particles far;
     far.addDisc(Vec2(0.1, 0.44), 0.004, 2500.0, Body::disc);  // far above the bed: touches nobody
     w.addParticles(far);
-    for (const auto& [old, now] : {std::pair{&before, &w.contacts().particle}, std::pair{&before_wall, &w.contacts().wall}}) {
-        REQUIRE(now->size() >= old->size());
+    const auto kept = [](const auto& old, const auto& now) {
+        REQUIRE(now.size() >= old.size());
         size_t k = 0;
-        for (const Contact& c : *old) {
+        for (const Contact& c : old) {
             if (!c.touching) continue;  // a pair apart has no springs to keep
-            while (k < now->size() && ((*now)[k].i < c.i || ((*now)[k].i == c.i && (*now)[k].j < c.j))) ++k;
-            REQUIRE(k < now->size());
+            while (k < now.size() && (now[k].i < c.i || (now[k].i == c.i && now[k].j < c.j))) ++k;
+            REQUIRE(k < now.size());
             INFO("pair " << c.i << "," << c.j);
-            REQUIRE(((*now)[k].i == c.i && (*now)[k].j == c.j));  // a touching pair stays in the lists
-            CHECK((*now)[k].xi[0] == c.xi[0]);
-            CHECK((*now)[k].xi[1] == c.xi[1]);
-            CHECK((*now)[k].theta_r == c.theta_r);
+            REQUIRE((now[k].i == c.i && now[k].j == c.j));  // a touching pair stays in the lists
+            CHECK(now[k].xi[0] == c.xi[0]);
+            CHECK(now[k].xi[1] == c.xi[1]);
+            CHECK(now[k].theta_r == c.theta_r);
         }
-    }
+    };
+    kept(before, w.contacts().particle);
+    kept(before_wall, w.contacts().wall);
 }
 
 #ifdef __GLIBC__

@@ -137,7 +137,6 @@ TEST_CASE("reorder: renumbered pairs point from the lower to the higher number, 
         REQUIRE(it != list.end());
         REQUIRE(it->touching);
         ++touching, turned += turn;
-        CHECK((it->normal - (turn ? -c.normal : c.normal)).norm() < 1e-9);
         CHECK(std::abs(it->xi[0] - c.xi[0]) <= 1e-6 * std::abs(c.xi[0]) + 1e-15);
         CHECK(std::abs(it->theta_r - (turn ? -c.theta_r : c.theta_r)) <= 1e-6 * std::abs(c.theta_r) + 1e-15);
     }

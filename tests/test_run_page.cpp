@@ -25,7 +25,8 @@ std::pair<int, nlohmann::json> readFrame(const std::string& js)
             nlohmann::json::parse(js.substr(comma + 1, end - comma - 1))};
 }
 
-size_t touching(const std::vector<Contact>& cs)
+template <class Record>
+size_t touching(const std::vector<Record>& cs)
 {
     size_t n = 0;
     for (const Contact& c : cs) n += c.touching;

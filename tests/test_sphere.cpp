@@ -54,8 +54,9 @@ double impact(const WorldDef& def, bool wall, double v0, double* duration_s = nu
     double first = -1, last = -1;
     while (w.time() < 4e-3) {
         w.step();
-        const auto& list = wall ? w.contacts().wall : w.contacts().particle;
-        if (!list.empty() && list[0].touching) {
+        const bool touching = wall ? !w.contacts().wall.empty() && w.contacts().wall[0].touching
+                                   : !w.contacts().particle.empty() && w.contacts().particle[0].touching;
+        if (touching) {
             if (first < 0) first = w.time();
             last = w.time();
         }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <iterator>
+#include <type_traits>
 
 #include "run_page_html.h" // generated from page/index.html: kRunPageHtml
 #include "snapshot.h"
@@ -86,19 +87,20 @@ std::string pageFrameJs(const World& w, int index)
         number(out, ws.b.x()), *out++ = ',', number(out, ws.b.y()), fmt::format_to(out, ",{}]", ws.active ? 1 : 0);
     }
     // Touching contacts: particle pairs as i, j, f_n; wall contacts as i, wall, contact x, y, f_n.
-    const auto touching = [&](const char* key, const std::vector<Contact>& list, bool with_point) {
+    const auto touching = [&](const char* key, const auto& list) {
         fmt::format_to(out, "],\n\"{}\":[", key);
         bool none_yet = true;
-        for (const Contact& c : list) {
+        for (const auto& c : list) {
             if (!c.touching) continue;
             fmt::format_to(out, "{}{},{},", none_yet ? "" : ",", c.i, c.j);
             none_yet = false;
-            if (with_point) number(out, c.point.x()), *out++ = ',', number(out, c.point.y()), *out++ = ',';
+            if constexpr (std::is_same_v<std::decay_t<decltype(c)>, WallContact>)
+                number(out, c.point.x()), *out++ = ',', number(out, c.point.y()), *out++ = ',';
             number(out, c.f_n);
         }
     };
-    touching("chains", w.contacts().particle, false);
-    touching("wallChains", w.contacts().wall, true);
+    touching("chains", w.contacts().particle);
+    touching("wallChains", w.contacts().wall);
     fmt::format_to(out, "]}});\n");
     return s;
 }

@@ -254,7 +254,7 @@ void drawForceChains(cairo_t* cr, const World& w, const Frame& f)
     for (const Contact& c : cl.particle)
         if (c.touching) chain(p.pos[c.i], p.pos[c.j], c.f_n);
     cairo_set_source_rgba(cr, 0, 0, 0, 0.9);
-    for (const Contact& c : cl.wall)
+    for (const WallContact& c : cl.wall)
         if (c.touching) chain(p.pos[c.i], c.point, c.f_n);
 }
 

@@ -147,7 +147,7 @@ std::string contactsVtp(const World& w)
         ends.push_back(p.pos[c.j]);
         contact.push_back(&c);
     }
-    for (const Contact& c : w.contacts().wall) {
+    for (const WallContact& c : w.contacts().wall) {
         if (!c.touching) continue;
         ends.push_back(p.pos[c.i]);
         ends.push_back(c.point);

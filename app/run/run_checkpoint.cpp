@@ -21,8 +21,9 @@ std::string checkpointPath(const std::string& dir) { return (std::filesystem::pa
 
 uint64_t checkpointLayout()
 {
-    return fnv1a64(fmt::format("RunClock {} Contact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}", sizeof(RunClock),
-                               sizeof(Contact), sizeof(PolygonShape), sizeof(Vec2), ShiftDetector::stateBytes(), sizeof(EnergyBalance)));
+    return fnv1a64(fmt::format("RunClock {} Contact {} WallContact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}",
+                               sizeof(RunClock), sizeof(Contact), sizeof(WallContact), sizeof(PolygonShape), sizeof(Vec2),
+                               ShiftDetector::stateBytes(), sizeof(EnergyBalance)));
 }
 
 CheckpointStamp checkpointStamp(const ScenarioDef& sc)

@@ -364,7 +364,7 @@ void Runner::sampleSeries()
 {
     const World& w = *world_;
     std::vector<Vec2> f(w.walls().size(), Vec2::Zero());
-    for (const Contact& c : w.contacts().wall)
+    for (const WallContact& c : w.contacts().wall)
         if (c.touching) f[c.j] -= c.f_n * c.normal + c.f_t * perp(c.normal);
     std::vector<double> row = {w.time(), w.kineticEnergy(), double(w.contacts().touchingCount()),
                                double(w.particles().size()), double(int(clock_.phase))};

@@ -85,7 +85,7 @@ TiledBoxes tiledBoxes(const Particles& box, const ContactList& springs, int copi
             c.i += shift, c.j += shift;
             out.springs.particle.push_back(c);
         }
-        for (Contact c : springs.wall) {
+        for (WallContact c : springs.wall) {
             c.i += shift;
             if (c.j > 0) c.j += t;
             out.springs.wall.push_back(c);

@@ -127,9 +127,9 @@ int main(int argc, char** argv)
         const double n = double(world->particles().size());
         const double peak = processStatusBytes("VmHWM:");
         const ContactList& pairs = world->contacts();
-        fmt::print("pair lists: {:.3f} pairs per particle of {} bytes, room for {:.3f}\n",
-                   double(pairs.particle.size() + pairs.wall.size()) / n, sizeof(Contact),
-                   double(pairs.particle.capacity() + pairs.wall.capacity()) / n);
+        fmt::print("pair lists: {:.3f} particle pairs per particle of {} bytes and {:.3f} wall pairs of {}; room for {:.3f} and {:.3f}\n",
+                   double(pairs.particle.size()) / n, sizeof(Contact), double(pairs.wall.size()) / n, sizeof(WallContact),
+                   double(pairs.particle.capacity()) / n, double(pairs.wall.capacity()) / n);
         if (!write_particles.empty()) writeFileAtomically(write_particles, particleStateCsv(*world));
         // The other thread counts start from this state, springs included.
         std::vector<std::unique_ptr<World>> worlds;
