@@ -14,12 +14,11 @@ namespace oh {
 struct Contact {
     int32_t i;          ///< particle
     int32_t j;          ///< particle (i < j) in the particle list, wall index in the wall list
-    double c_n = 0;     ///< normal dashpot of this pair, N s/m per metre
-    double c_t = 0;     ///< tangential dashpot of this pair, N s/m per metre
+    double root_m = 0;  ///< sqrt of the pair's reduced mass, sqrt(kg/m): its dashpots are PairLaw's per root m times this
     double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
     uint32_t feature[2] = {0, 0}; ///< Box2D contact feature of each point (polygons), to carry xi
     // The small fields share one 8-byte slot (no padding: memory per pair).
-    uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with c_n
+    uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with root_m
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
     bool touching = false;
     bool sliding = false;
@@ -30,12 +29,13 @@ struct Contact {
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
     double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
 };
-static_assert(sizeof(Contact) == 80, "Contact has padding");
+static_assert(sizeof(Contact) == 72, "Contact has padding");
 
 /// A particle-wall contact also keeps where and along what it pushed, for the wall sensors and
 /// the output. A particle pair does not: nothing reads it, and at a million discs the two
 /// vectors were 85 of the 556 bytes a particle (README "Speed").
 struct WallContact : Contact {
+    uint64_t zero_wall = 0;     ///< where padding would be (Vec2 is 16-byte aligned), held at 0 as `zero`
     Vec2 normal = Vec2::Zero(); ///< from the wall towards the particle
     Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
 };
@@ -68,7 +68,7 @@ public:
     size_t touchingCount() const;
 
 private:
-    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 80.
+    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 72.
     struct PairKey {
         int32_t i, j;
     };
@@ -108,7 +108,7 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
             const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
             if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) continue;
-            if (out != k) list[out] = c;  // an 80- or 112-byte record: not copied onto itself
+            if (out != k) list[out] = c;  // a 72- or 104-byte record: not copied onto itself
             ++out;
         }
         changed |= out != list.size();

@@ -24,7 +24,7 @@ struct ContactPointRow {
     Vec2 normal;       ///< unit, from the first body to the second
     Vec2 point;        ///< m
     PointMotion motion;///< overlap and relative velocity at the point
-    double c_n, c_t;   ///< this point's share of the pair's dashpots, N s/m per metre
+    double root_m;     ///< this point's share of the pair's sqrt(m*): its dashpots are PairLaw's per root m times this
     double xi;         ///< tangential spring history of this point, m (advanced by the evaluation)
     double f_n, f_t;   ///< filled in by the evaluation, N/m
 };

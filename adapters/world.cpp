@@ -214,15 +214,7 @@ void World::initContact(Contact& c, bool wall) const
     const double m_eff = reducedMass(p_.mass[c.i], wall ? INFINITY : p_.mass[c.j]);
     const PairTable& t = law_.pairs;
     c.pair = uint16_t(wall ? t.wallPair(p_.material[c.i], walls_[c.j].material) : t.particlePair(p_.material[c.i], p_.material[c.j]));
-    const PairLaw& pl = wall ? t.pw[c.pair] : t.pp[c.pair];
-    if (law_.normal == NormalModel::hertz) {
-        // C = 2 zeta sqrt(m* S) with S per metre of contact radius: the kernel multiplies by sqrt(a).
-        c.c_n = dashpotCoefficient(pl.zeta_n, m_eff, kHertzTangent * pl.e_star);
-        c.c_t = dashpotCoefficient(pl.zeta_t, m_eff, kMindlin * pl.g_star);
-        return;
-    }
-    c.c_n = dashpotCoefficient(pl.zeta_n, m_eff, pl.k_n);
-    c.c_t = dashpotCoefficient(pl.zeta_t, m_eff, pl.kappa * pl.k_n);
+    c.root_m = std::sqrt(m_eff);
 }
 
 void World::step()

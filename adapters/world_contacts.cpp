@@ -53,8 +53,7 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
     // Each point of a two-point manifold carries half the pair's springs and dashpots, so a
     // face contact is as stiff as a disc's at the same overlap.
     const double share = count == 1 ? 1.0 : 0.5;
-    row.c_n = share * c.c_n;
-    row.c_t = share * c.c_t;
+    row.root_m = share * c.root_m;
     row.xi = 0.0;
     for (int q = 0; q < c.points; ++q)
         if (c.feature[q] == feature) row.xi = c.xi[q];
@@ -211,9 +210,10 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
         const PairLaw& pl = table[r.first < 0][r.pair];
         const double k_n = (r.count > 1 ? 0.5 : 1.0) * pl.k_n;
         // Hertz: per metre of contact radius (hertz.h); spheres make one-point contacts only.
-        const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, r.c_n, friction,
-                                                  {kMindlin * pl.g_star, r.c_t, pl.mu, reset}, true}
-                                    : PointParams{k_n, r.c_n, friction, {pl.kappa * k_n, r.c_t, pl.mu, reset}};
+        const double c_n = r.root_m * pl.c_n_per_root_m, c_t = r.root_m * pl.c_t_per_root_m;
+        const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, c_n, friction,
+                                                  {kMindlin * pl.g_star, c_t, pl.mu, reset}, true}
+                                    : PointParams{k_n, c_n, friction, {pl.kappa * k_n, c_t, pl.mu, reset}};
         const double xi_old = r.xi;
         const PointForce f = evaluatePoint(p, r.motion, dt, r.xi);
         r.f_n = f.f_n;

@@ -17,6 +17,10 @@ struct PairLaw {
     double zeta_t = 0; ///< tangential damping ratio (hertz from a restitution: zeta_n's, LIGGGHTS)
     double mu_r = 0;   ///< rolling friction (Ai et al. types A and C)
     double e_star = 0, g_star = 0; ///< effective moduli of the two materials, Pa (hertz, mindlin)
+    /// The dashpots 2 zeta sqrt(m* K) per root of the pair's reduced mass, 2 zeta sqrt(K): a
+    /// contact keeps only its sqrt(m*) (Contact::root_m). N s/m per metre per sqrt(kg/m)
+    /// (hertz: K per metre of contact radius, the kernel multiplies by sqrt(a)).
+    double c_n_per_root_m = 0, c_t_per_root_m = 0;
 };
 
 /// Particle-particle pairs pp[a n + b] (symmetric) and particle-wall pairs pw[particle n + wall],

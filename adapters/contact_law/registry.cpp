@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "contact_law/contact_law.h"
+#include "contact_law/damping.h"
 #include "contact_law/hertz.h"
 #include "contact_law/restitution.h"
 #include "errors.h"
@@ -182,6 +183,8 @@ PairLaw mixPair(const ContactLawDef& def, const ContactLaw& law, const NamedMate
     // Hertz from a restitution: the tangential dashpot is the normal one's analogue (LIGGGHTS).
     out.zeta_t = hertz && def.damping == "restitution" ? out.zeta_n : law.zeta_t;
     out.mu_r = pick(&MaterialPairDef::rolling_friction, &NamedMaterial::rolling_friction, def.rolling_friction);
+    out.c_n_per_root_m = dashpotCoefficient(out.zeta_n, 1.0, hertz ? kHertzTangent * out.e_star : out.k_n);
+    out.c_t_per_root_m = dashpotCoefficient(out.zeta_t, 1.0, hertz ? kMindlin * out.g_star : out.kappa * out.k_n);
     return out;
 }
 
