@@ -19,7 +19,6 @@ void Particles::addDisc(const Vec2& centre, double radius_m, double density_kg_m
     radius.push_back(radius_m);
     mass.push_back(m);
     inertia.push_back((sphere ? 0.4 : 0.5) * m * radius_m * radius_m);
-    m_lim.push_back(0.0);
     locked.push_back(0);
     contact_count.push_back(0);
     shape.push_back(-1);
@@ -43,7 +42,7 @@ void Particles::appendFrom(const Particles& q, size_t i)
     pos.push_back(q.pos[i]), vel.push_back(q.vel[i]), force.push_back(q.force[i]);
     angle.push_back(q.angle[i]), omega.push_back(q.omega[i]), torque.push_back(q.torque[i]);
     radius.push_back(q.radius[i]), mass.push_back(q.mass[i]), inertia.push_back(q.inertia[i]);
-    m_lim.push_back(q.m_lim[i]), locked.push_back(q.locked[i]), contact_count.push_back(q.contact_count[i]);
+    locked.push_back(q.locked[i]), contact_count.push_back(q.contact_count[i]);
     material.push_back(q.material[i]);
     shape.push_back(q.isDisc(i) ? -1 : int32_t(shapes.size()));
     if (!q.isDisc(i)) shapes.push_back(q.shapes[q.shape[i]]);

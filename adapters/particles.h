@@ -25,7 +25,6 @@ struct Particles {
     std::vector<double> radius;  ///< m
     std::vector<double> mass;    ///< kg/m
     std::vector<double> inertia; ///< kg m^2/m about the centre
-    std::vector<double> m_lim;   ///< N m/m: the paper's rotation cap alpha m g r (0 when unused)
     std::vector<uint8_t> locked; ///< 1 when the cap held the particle still in the last step
     std::vector<uint16_t> contact_count; ///< touching contacts in the last step
     /// Index into `shapes` for a polygon, -1 for a disc. For a polygon, `radius` is its
@@ -56,7 +55,7 @@ void forEachParticleArray(Particles& p, const Particles& q, F&& f)
 {
     f(p.pos, q.pos), f(p.vel, q.vel), f(p.force, q.force), f(p.angle, q.angle);
     f(p.omega, q.omega), f(p.torque, q.torque), f(p.radius, q.radius), f(p.mass, q.mass);
-    f(p.inertia, q.inertia), f(p.m_lim, q.m_lim), f(p.locked, q.locked);
+    f(p.inertia, q.inertia), f(p.locked, q.locked);
     f(p.contact_count, q.contact_count), f(p.shape, q.shape), f(p.material, q.material);
 }
 

@@ -36,6 +36,7 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
     : law_(resolveContactLawWithMaterials(def.contact, materialList(def.material, def.wall_material, def.materials), def.material_pairs)),
       max_overlap_fraction_(def.max_overlap_fraction),
       gravity_(def.gravity_m_s2),
+      cap_g_(def.gravity_m_s2.norm()),
       p_(std::move(particles)),
       walls_(std::move(walls)),
       broadphase_(def.skin_fraction * smallestRadius(p_))
@@ -63,7 +64,6 @@ World::World(const WorldDef& def, Particles particles, std::vector<WallDef> wall
             throw InputError(fmt::format("container: wall '{}' has material {} (allowed: 0 to {})", w.name, w.material, law_.pairs.n - 1));
     limit_ = criticalTimeStep(law_, p_, wallMaterials(walls_));
     dt_ = chooseTimeStep(def.time_step_s, def.time_step_safety, limit_);
-    setRotationLimits(0);
     wall_proxy_.assign(walls_.size(), -1);
     wall_moved_.assign(walls_.size(), 0);
     for (const WallDef& wd : walls_) wall_state_.push_back(wallStateAt(wd, 0.0));
@@ -95,11 +95,9 @@ void World::checkTimeStep()
                                      "world: the critical step is {:.4g} s", dt_, limit_.critical_s));
 }
 
-void World::setRotationLimits(size_t first)
+double World::rotationLimit(size_t i) const
 {
-    const double g = gravity_.norm();
-    for (size_t i = first; i < p_.size(); ++i)
-        p_.m_lim[i] = isParticleCap(law_.rolling) && p_.isDisc(i) ? law_.alpha * p_.mass[i] * g * p_.radius[i] : 0.0;
+    return isParticleCap(law_.rolling) && p_.isDisc(i) ? law_.alpha * p_.mass[i] * cap_g_ * p_.radius[i] : 0.0;
 }
 
 void World::rebuildPairs(const std::vector<Contact>& particle_history, const std::vector<WallContact>& wall_history)
@@ -152,7 +150,6 @@ void World::addParticles(const Particles& more)
     if (energy_on_)
         for (size_t i = first; i < p_.size(); ++i) energy_.added += particleKinetic(i);
     checkTimeStep();
-    setRotationLimits(first);
     // The settled bed keeps its springs: moved out, since rebuildPairs empties the lists first.
     const std::vector<Contact> particle_history = std::move(contacts_.particle);
     const std::vector<WallContact> wall_history = std::move(contacts_.wall);
@@ -350,14 +347,16 @@ void World::rotationCap()
     // make the compiler reload every array's address from the World at each particle.
     const RollingModel model = law_.rolling;
     const int32_t* shape = p_.shape.data();
-    const double* m_lim = p_.m_lim.data();
+    const double *mass = p_.mass.data(), *radius = p_.radius.data();
+    const double alpha = law_.alpha, g = cap_g_;
     double* torque = p_.torque.data();
     uint8_t* locked = p_.locked.data();
     double* cap_torque = energy_on_ ? cap_torque_.data() : nullptr;
     parallelFor(n, threads_, parallel(), [=](int64_t i) {
         if (shape[i] >= 0) return;  // not a disc: the cap stands in for angularity; polygons have their own
         if (cap_torque) cap_torque[i] = torque[i];
-        const RotationCapResult r = applyRotationCap(model, torque[i], m_lim[i]);
+        // rotationLimit(i), the same product in the same order, from the arrays it is made of.
+        const RotationCapResult r = applyRotationCap(model, torque[i], alpha * mass[i] * g * radius[i]);
         torque[i] = r.torque;
         locked[i] = r.locked;
     });

@@ -95,6 +95,9 @@ public:
     double timeStep() const { return dt_; }
     const TimeStepLimit& timeStepLimit() const { return limit_; }
     const ContactLaw& law() const { return law_; }
+    /// Particle i's rotation cap, the paper's M_lim = alpha m g r, N m/m (0 for other laws and
+    /// polygons); made from mass and radius where it is used, not kept per particle.
+    double rotationLimit(size_t i) const;
 
     const Particles& particles() const { return p_; }
     Particles& particles() { return p_; }
@@ -243,7 +246,6 @@ private:
     /// their contacts' elastic energy go to `removed`.
     void accountRemoved(const std::vector<uint8_t>& particles, int wall);
     void initContact(Contact& c, bool wall) const;
-    void setRotationLimits(size_t first);
     void checkTimeStep();
     /// Refuses particles whose material is not in the law's list (or is the default wall's).
     void checkMaterials(const Particles& p) const;
@@ -257,6 +259,7 @@ private:
     double dt_ = 0;
     double max_overlap_fraction_;
     Vec2 gravity_;
+    double cap_g_;  ///< g of the paper's cap alpha m g r: the given gravity's magnitude, kept while a tilt turns gravity_
     FrameMotion frame_;
     double locked_spin_ = 0;
     double time_s_ = 0;

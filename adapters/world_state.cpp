@@ -11,7 +11,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-4";  // 4: wall contacts alone keep normal and point
+constexpr char kMagic[16] = "orehold-state-4";  // 4: wall contacts alone keep normal and point; no m_lim
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -57,8 +57,8 @@ void checkParticles(const Particles& p, const std::string& source)
     };
     for (size_t i = 0; i < p.size(); ++i) {
         if (!(p.pos[i].allFinite() && p.vel[i].allFinite() && p.force[i].allFinite())) throw bad(i, "position, velocity or force");
-        if (!(std::isfinite(p.angle[i]) && std::isfinite(p.omega[i]) && std::isfinite(p.torque[i]) && p.m_lim[i] >= 0))
-            throw bad(i, "angle, spin, torque or rotation cap");
+        if (!(std::isfinite(p.angle[i]) && std::isfinite(p.omega[i]) && std::isfinite(p.torque[i])))
+            throw bad(i, "angle, spin or torque");
         if (!(p.radius[i] > 0 && p.mass[i] > 0 && p.inertia[i] > 0) || !std::isfinite(p.radius[i] + p.mass[i] + p.inertia[i]))
             throw bad(i, "radius, mass or inertia");
         if (p.shape[i] < -1 || p.shape[i] >= int32_t(p.shapes.size())) throw bad(i, "shape index");
@@ -91,7 +91,7 @@ void writeWorldState(std::ostream& out, const World& w)
     put(out, uint64_t(p.size()));
     putArray(out, p.pos), putArray(out, p.vel), putArray(out, p.force), putArray(out, p.angle);
     putArray(out, p.omega), putArray(out, p.torque), putArray(out, p.radius), putArray(out, p.mass);
-    putArray(out, p.inertia), putArray(out, p.m_lim), putArray(out, p.locked), putArray(out, p.contact_count);
+    putArray(out, p.inertia), putArray(out, p.locked), putArray(out, p.contact_count);
     putArray(out, p.shape), putArray(out, p.shapes), putArray(out, p.material);
     putArray(out, w.contacts().particle);
     putArray(out, w.contacts().wall);
@@ -114,7 +114,7 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.pos, n, "pos"), r.getArray(p.vel, n, "vel"), r.getArray(p.force, n, "force");
     r.getArray(p.angle, n, "angle"), r.getArray(p.omega, n, "omega"), r.getArray(p.torque, n, "torque");
     r.getArray(p.radius, n, "radius"), r.getArray(p.mass, n, "mass"), r.getArray(p.inertia, n, "inertia");
-    r.getArray(p.m_lim, n, "m_lim"), r.getArray(p.locked, n, "locked");
+    r.getArray(p.locked, n, "locked");
     r.getArray(p.contact_count, n, "contact_count");
     r.getArray(p.shape, n, "shape");
     r.getArray(p.shapes, UINT64_MAX, "shapes");

@@ -145,7 +145,10 @@ nlohmann::json derivedJson(const ScenarioDef& s, const World& w)
     const double k_t = law.kappa * law.k_n_pp;
     const double m_eff = reducedMass(*m_min, *m_min);
     double m_lim_min = INFINITY, m_lim_max = 0;
-    for (double m : p.m_lim) m_lim_min = std::min(m_lim_min, m), m_lim_max = std::max(m_lim_max, m);
+    for (size_t i = 0; i < p.size(); ++i) {
+        const double m = w.rotationLimit(i);
+        m_lim_min = std::min(m_lim_min, m), m_lim_max = std::max(m_lim_max, m);
+    }
     const int n_total = scenarioParticleCount(s);
     const double mean_mass = s.world.material.density_kg_m3 * M_PI * meanSquaredRadius(s.sizes);
     const double pour = pourDurationS(s, n_total);
