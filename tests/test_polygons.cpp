@@ -186,3 +186,25 @@ TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within
     INFO("kinetic energy " << w.kineticEnergy() << " J/m");
     CHECK(std::abs(carried / (w.totalMass() * 9.81) - 1.0) < 1e-3);
 }
+
+TEST_CASE("the paper's cap M_lim = alpha m g r is each disc's own, no polygon's, and none without the paper's law")
+{
+    WorldDef def;
+    def.contact.rolling = "paper_literal";
+    def.contact.rolling_limit_mgr = 1.5;
+    def.gravity_m_s2 = Vec2(0.0, -9.0);
+    Particles p;
+    p.addDisc(Vec2(0.01, 0.01), 3e-3, 3000.0, Body::disc);
+    p.addDisc(Vec2(0.03, 0.01), 5e-3, 3000.0, Body::disc);
+    p.addPolygon(Vec2(0.06, 0.01), rectangle(8e-3, 8e-3), 3000.0);
+    const std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}};
+    World w(def, p, walls);
+    for (size_t i = 0; i < 2; ++i)
+        CHECK(w.rotationLimit(i) == doctest::Approx(1.5 * p.mass[i] * 9.0 * p.radius[i]).epsilon(1e-14).scale(0));
+    CHECK(w.rotationLimit(2) == 0.0);
+    // A tilt turns gravity, not g: the cap stays alpha m |g| r.
+    w.setGravity(9.0 * Vec2(std::sin(0.2), -std::cos(0.2)));
+    CHECK(w.rotationLimit(1) == doctest::Approx(1.5 * p.mass[1] * 9.0 * p.radius[1]).epsilon(1e-14).scale(0));
+    def.contact.rolling = "none";
+    CHECK(World(def, p, walls).rotationLimit(0) == 0.0);
+}
