@@ -208,3 +208,22 @@ TEST_CASE("the paper's cap M_lim = alpha m g r is each disc's own, no polygon's,
     def.contact.rolling = "none";
     CHECK(World(def, p, walls).rotationLimit(0) == 0.0);
 }
+
+TEST_CASE("a square resting flat on a wall away from the origin: its wall contact acts below its centre, at half the overlap")
+{
+    // Two points of equal force at the face's corners: the resultant acts midway (the sensors
+    // bin a wall's force where it acts).
+    WorldDef def;
+    def.contact.rolling = "none";
+    Particles p;
+    p.addPolygon(Vec2(0.05, 4e-3), rectangle(8e-3, 8e-3), def.material.density_kg_m3);
+    World w(def, std::move(p), {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}});
+    w.advanceTo(0.8);
+    REQUIRE(w.contacts().wall.size() == 1);
+    const WallContact& c = w.contacts().wall[0];
+    REQUIRE(c.points == 2);
+    const double sink = 4e-3 - w.particles().pos[0].y();
+    CHECK(std::abs(c.point.x() - w.particles().pos[0].x()) < 1e-9);
+    CHECK(c.point.y() == doctest::Approx(-0.5 * sink).epsilon(1e-3).scale(0));
+    CHECK((c.normal - Vec2(0.0, 1.0)).norm() < 1e-12);
+}
