@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "box2d_broadphase.h"
+#include "polygon_shape.h"
 #include "vec2.h"
 
 namespace oh {
@@ -16,30 +17,37 @@ struct Contact {
     int32_t j;          ///< particle (i < j) in the particle list, wall index in the wall list
     double root_m = 0;  ///< sqrt of the pair's reduced mass, sqrt(kg/m): its dashpots are PairLaw's per root m times this
     double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
-    uint32_t feature[2] = {0, 0}; ///< Box2D contact feature of each point (polygons), to carry xi
-    // The small fields share one 8-byte slot (no padding: memory per pair).
+    // The small fields share one 8-byte slot (no padding, which checkpoints would write as bytes).
     uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with root_m
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
     bool touching = false;
     bool sliding = false;
     uint8_t axis = 0;             ///< polygon pairs: the last separating face (collidePolygons), 0 none
-    uint16_t zero = 0;            ///< where padding would be, held at 0: checkpoints write contacts as bytes
+    uint8_t feature[2] = {0, 0};  ///< each point's contact feature (polygons; compactFeature), to carry xi
     double theta_r = 0; ///< rolling spring rotation (epsd), rad
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
     double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
 };
-static_assert(sizeof(Contact) == 72, "Contact has padding");
+static_assert(sizeof(Contact) == 64, "Contact has padding");
 
 /// A particle-wall contact also keeps where and along what it pushed, for the wall sensors and
 /// the output. A particle pair does not: nothing reads it, and at a million discs the two
 /// vectors were 85 of the 556 bytes a particle (README "Speed").
 struct WallContact : Contact {
-    uint64_t zero_wall = 0;     ///< where padding would be (Vec2 is 16-byte aligned), held at 0 as `zero`
     Vec2 normal = Vec2::Zero(); ///< from the wall towards the particle
     Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
 };
-static_assert(sizeof(WallContact) == 112, "WallContact has padding");
+static_assert(sizeof(WallContact) == 96, "WallContact has padding");
+
+/// Box2D's contact feature key (indexA | indexB << 8 | typeA << 16 | typeB << 24) in a byte:
+/// vertex indices below 8 (b2_maxPolygonVertices, kMaxPolygonVertices) and types 0 or 1, so no
+/// two features share a byte. A point's feature is only compared, to carry its spring over.
+inline uint8_t compactFeature(uint32_t key)
+{
+    return uint8_t((key & 7u) | (key >> 8 & 7u) << 3 | (key >> 16 & 1u) << 6 | (key >> 24 & 1u) << 7);
+}
+static_assert(kMaxPolygonVertices <= 8, "compactFeature keeps 3 bits of a vertex index");
 
 class ContactList {
 public:
@@ -68,7 +76,7 @@ public:
     size_t touchingCount() const;
 
 private:
-    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 72.
+    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 64.
     struct PairKey {
         int32_t i, j;
     };
@@ -108,7 +116,7 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
             const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
             if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) continue;
-            if (out != k) list[out] = c;  // a 72- or 104-byte record: not copied onto itself
+            if (out != k) list[out] = c;  // a 64- or 96-byte record: not copied onto itself
             ++out;
         }
         changed |= out != list.size();

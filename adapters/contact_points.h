@@ -16,7 +16,7 @@ struct ContactPointRow {
     int32_t contact;   ///< index in the particle list, or in the wall list when first < 0
     int32_t first;     ///< the first body: a particle, or -1 for a wall
     int32_t second;    ///< the particle the normal points to
-    uint32_t feature;  ///< Box2D's feature key of the point (0 for discs): carries the spring
+    uint8_t feature;   ///< the point's compactFeature (0 for discs): carries the spring
     uint8_t k;         ///< point of the manifold, 0 or 1
     uint8_t count;     ///< points in the manifold, 1 or 2
     uint16_t pair;     ///< the contact's entry in the law's pair table (pp, or pw for a wall)

@@ -31,15 +31,15 @@ struct BodyArrays {
 };
 
 /// One point of contact c into `row`: kinematics, the point's share of the dashpots, and the
-/// spring carried over by feature (a new feature starts unloaded). first < 0: the wall is first.
+/// spring carried over by feature (compactFeature; a new feature starts unloaded). first < 0: the
+/// wall is first.
 inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first, const WallState* wall, int second,
-                     const Vec2& normal, const Vec2& point, double overlap, uint32_t feature, int k, int count,
+                     const Vec2& normal, const Vec2& point, double overlap, uint8_t feature, int k, int count,
                      bool hertz, ContactPointRow& row)
 {
     row.contact = int32_t(u);
     row.first = first;
     row.second = second;
-    row.feature = feature;
     row.pair = c.pair;
     row.normal = normal;
     row.point = point;
@@ -58,6 +58,7 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
     for (int q = 0; q < c.points; ++q)
         if (c.feature[q] == feature) row.xi = c.xi[q];
     // The bytes last: a byte store may alias anything, and the reads above would be redone.
+    row.feature = feature;
     row.k = uint8_t(k);
     row.count = uint8_t(count);
 }
@@ -186,7 +187,7 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
             blowUp(blow_up, c, first, second, m.overlap[k], r_min);
             return 0;
         }
-        writeRow(b, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], m.feature[k], k, m.count, false, rows[k]);
+        writeRow(b, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], compactFeature(m.feature[k]), k, m.count, false, rows[k]);
     }
     return m.count;
 }

@@ -4,9 +4,11 @@
 // (the cached separating face, the inradius bound) must never change an answer.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "contact_list.h"
 #include "polygon_clip.h"
 
 using namespace oh;
@@ -100,6 +102,19 @@ TEST_CASE("collidePolygons: the feature keys stay while the pair slides along th
     REQUIRE(m0.count == 2);
     REQUIRE(m1.count == 2);
     for (int k = 0; k < 2; ++k) CHECK(m0.feature[k] == m1.feature[k]);
+}
+
+TEST_CASE("compactFeature: every feature key of polygons up to 8 vertices has a byte of its own")
+{
+    // A contact keeps its points' features as bytes (Contact::feature): two keys sharing one
+    // would carry a spring over to another point.
+    std::vector<int> seen(256, 0);
+    for (uint32_t ia = 0; ia < 8; ++ia)
+        for (uint32_t ib = 0; ib < 8; ++ib)
+            for (uint32_t ta = 0; ta < 2; ++ta)
+                for (uint32_t tb = 0; tb < 2; ++tb) ++seen[compactFeature(ia | ib << 8 | ta << 16 | tb << 24)];
+    CHECK(std::count(seen.begin(), seen.end(), 1) == 256);
+    CHECK(compactFeature(0) == 0);  // a disc's point, and Box2D's circle manifolds
 }
 
 namespace {
