@@ -22,8 +22,9 @@ void ContactList::renumber(const std::vector<int32_t>& new_index)
         // The bodies swap places: the relative spin (omega_i - omega_j) turns over, and with it
         // the rolling spring; the tangential slip (v_j - v_i along the perpendicular of the
         // normal i towards j), its spring and f_t (on j, along that perpendicular) do not.
+        // (Polygons are never renumbered, World::checkReorder: xi[1] is a rolling spring here.)
         std::swap(c.i, c.j);
-        c.theta_r = -c.theta_r;
+        c.theta_r() = -c.theta_r();
     }
     for (WallContact& c : wall) c.i = new_index[size_t(c.i)];
     std::sort(particle.begin(), particle.end(), byPair);
@@ -45,7 +46,6 @@ void ContactList::restoreHistory(const std::vector<Contact>& saved_particle,
             c.xi[0] = s.xi[0], c.xi[1] = s.xi[1];
             c.feature[0] = s.feature[0], c.feature[1] = s.feature[1];
             c.points = s.points;
-            c.theta_r = s.theta_r;
             c.f_n = s.f_n;
             c.f_t = s.f_t;
             if constexpr (std::is_same_v<std::decay_t<decltype(c)>, WallContact>) c.normal = s.normal, c.point = s.point;

@@ -1,6 +1,6 @@
 #pragma once
 // The candidate pairs and their per-contact history. A pair exists while the two fat AABBs
-// overlap in the broadphase; its springs (tangential xi, rolling theta_r) live as long as the
+// overlap in the broadphase; its springs (tangential xi, rolling theta_r()) live as long as the
 // bodies touch and reset to zero when they part.
 #include <algorithm>
 #include <cstdint>
@@ -16,7 +16,9 @@ struct Contact {
     int32_t i;          ///< particle
     int32_t j;          ///< particle (i < j) in the particle list, wall index in the wall list
     double root_m = 0;  ///< sqrt of the pair's reduced mass, sqrt(kg/m): its dashpots are PairLaw's per root m times this
-    double xi[2] = {0, 0};        ///< tangential spring displacement per manifold point, m
+    /// Tangential spring displacement per manifold point, m. A disc pair or a disc on a wall, the
+    /// only contacts with rolling resistance, has one point: its second slot is its rolling spring.
+    double xi[2] = {0, 0};
     // The small fields share one 8-byte slot (no padding, which checkpoints would write as bytes).
     uint16_t pair = 0;            ///< entry of the law's pair table (PairTable pp or pw), set with root_m
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
@@ -24,17 +26,21 @@ struct Contact {
     bool sliding = false;
     uint8_t axis = 0;             ///< polygon pairs: the last separating face (collidePolygons), 0 none
     uint8_t feature[2] = {0, 0};  ///< each point's contact feature (polygons; compactFeature), to carry xi
-    double theta_r = 0; ///< rolling spring rotation (epsd), rad
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points
     double f_t = 0;     ///< tangential force on body j (on the particle for walls), N/m
+
+    /// The rolling spring rotation (epsd), rad: of discs only (see xi).
+    double& theta_r() { return xi[1]; }
+    double theta_r() const { return xi[1]; }
 };
-static_assert(sizeof(Contact) == 64, "Contact has padding");
+static_assert(sizeof(Contact) == 56, "Contact has padding");
 
 /// A particle-wall contact also keeps where and along what it pushed, for the wall sensors and
 /// the output. A particle pair does not: nothing reads it, and at a million discs the two
 /// vectors were 85 of the 556 bytes a particle (README "Speed").
 struct WallContact : Contact {
+    uint64_t zero = 0;          ///< where padding would be (Vec2 is 16-byte aligned), held at 0: checkpoints write bytes
     Vec2 normal = Vec2::Zero(); ///< from the wall towards the particle
     Vec2 point = Vec2::Zero();  ///< m; for two points, where the resultant normal force acts
 };
@@ -62,7 +68,7 @@ public:
                 const std::vector<int>& wall_proxy, const std::vector<uint8_t>& particle_moved,
                 const std::vector<uint8_t>& wall_moved, Init&& init);
 
-    /// Copies the springs (xi, theta_r) and last forces of saved touching contacts onto the
+    /// Copies the springs (xi, theta_r()) and last forces of saved touching contacts onto the
     /// matching pairs of this list (both sorted by (i, j)). Throws if one has no match.
     void restoreHistory(const std::vector<Contact>& saved_particle, const std::vector<WallContact>& saved_wall);
 
@@ -76,7 +82,7 @@ public:
     size_t touchingCount() const;
 
 private:
-    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 64.
+    /// A new pair before its Contact is made: 8 bytes to collect and sort instead of 56.
     struct PairKey {
         int32_t i, j;
     };
@@ -116,7 +122,7 @@ bool ContactList::update(const Box2dBroadphase& bp, const std::vector<int>& part
             const bool moved = particle_moved[c.i] || (with_wall ? wall_moved[c.j] : particle_moved[c.j]);
             const int pj = with_wall ? wall_proxy[c.j] : particle_proxy[c.j];
             if (moved && !bp.fatOverlap(particle_proxy[c.i], pj)) continue;
-            if (out != k) list[out] = c;  // a 64- or 96-byte record: not copied onto itself
+            if (out != k) list[out] = c;  // a 56- or 96-byte record: not copied onto itself
             ++out;
         }
         changed |= out != list.size();

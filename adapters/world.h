@@ -183,7 +183,7 @@ private:
         }
         if (c.touching) {  // a contact apart since its last touch holds zeros already: not rewritten
             c.touching = c.sliding = false;
-            c.xi[0] = c.xi[1] = c.theta_r = c.f_n = c.f_t = 0.0;
+            c.xi[0] = c.xi[1] = c.f_n = c.f_t = 0.0;  // xi[1]: a disc pair's rolling spring too
             c.points = 0;
         }
     }

@@ -326,9 +326,9 @@ double World::rollingResistance(Contact& c, int i, int j, double wall_omega, Con
     const RollingContactParams rp = rollingParams(c, i, j, std::max(c.f_n, 0.0));
     // rollingContactTorque gives the torque on the first body for omega_first - omega_second.
     const double omega_rel = (i < 0 ? wall_omega : p_.omega[i]) - p_.omega[j];
-    const double theta_old = c.theta_r;
-    const double m_first = rollingContactTorque(law_.rolling, rp, omega_rel, dt_, c.theta_r);
-    if (e) rollingEnergy(rp.k_r, m_first, omega_rel, dt_, theta_old, c.theta_r, *e);
+    const double theta_old = c.theta_r();
+    const double m_first = rollingContactTorque(law_.rolling, rp, omega_rel, dt_, c.theta_r());
+    if (e) rollingEnergy(rp.k_r, m_first, omega_rel, dt_, theta_old, c.theta_r(), *e);
     return m_first;
 }
 

@@ -55,9 +55,11 @@ double World::partingEnergy(const Contact& c, size_t u) const
     const double k_t = (c.points > 1 ? 0.5 : 1.0) * pl.kappa * pl.k_n;
     double e = 0.0;
     for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
-    if (law_.rolling == RollingModel::epsd) {
+    // The rolling spring: discs only (a polygon's xi[1] is its second point's spring, counted above).
+    const bool rolls = p_.isDisc(wall ? c.i : c.j) && (wall || p_.isDisc(c.i));
+    if (law_.rolling == RollingModel::epsd && rolls) {
         const double k_r = rollingParams(c, wall ? -1 : c.i, wall ? c.i : c.j, 0.0).k_r;
-        e += 0.5 * k_r * c.theta_r * c.theta_r;
+        e += 0.5 * k_r * c.theta_r() * c.theta_r();
     }
     return e;
 }

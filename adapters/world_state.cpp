@@ -76,7 +76,7 @@ void checkParticles(const Particles& p, const std::string& source)
 void checkContact(const Contact& c, const std::string& source)
 {
     const auto byte = [](const bool& b) { return *reinterpret_cast<const unsigned char*>(&b); };
-    if (byte(c.touching) > 1 || byte(c.sliding) > 1 || c.points > 2 || !std::isfinite(c.xi[0] + c.xi[1] + c.theta_r))
+    if (byte(c.touching) > 1 || byte(c.sliding) > 1 || c.points > 2 || !std::isfinite(c.xi[0] + c.xi[1]))
         throw InputError(fmt::format("{}: contact ({}, {}): corrupt flags or spring", source, c.i, c.j));
 }
 

@@ -84,7 +84,6 @@ TEST_CASE("adding particles keeps the springs of the contacts already there")
             REQUIRE((now[k].i == c.i && now[k].j == c.j));  // a touching pair stays in the lists
             CHECK(now[k].xi[0] == c.xi[0]);
             CHECK(now[k].xi[1] == c.xi[1]);
-            CHECK(now[k].theta_r == c.theta_r);
         }
     };
     kept(before, w.contacts().particle);

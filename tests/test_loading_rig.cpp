@@ -166,7 +166,7 @@ void checkUnloading(const WorldDef& def, Rig& rig)
     CHECK_FALSE(rig.contact().touching);
     CHECK(rig.contact().f_n == 0.0);
     CHECK(rig.contact().xi[0] == 0.0);
-    CHECK(rig.contact().theta_r == 0.0);
+    CHECK(rig.contact().theta_r() == 0.0);
     CHECK(rig.w.particles().force[rig.j()].norm() == 0.0);
     CHECK(rig.w.particles().contact_count[rig.j()] == 0);
 }
@@ -206,7 +206,7 @@ void checkRolling(const WorldDef& def, Rig& rig)
             }
         }
         CHECK(std::abs(rig.contact().f_t) < 1e-9 * f_n);  // no slip: no tangential force
-        CHECK(near(rig.contact().theta_r, theta));
+        CHECK(near(rig.contact().theta_r(), theta));
         const double scale = f_n * rig.r_j * 1e-3;  // the type A torque at mu_r = 1e-3
         CHECK(nearOn(scale, rig.w.particles().torque[rig.j()], -m_first));
         if (!rig.wall) CHECK(nearOn(scale, rig.w.particles().torque[0], m_first));

@@ -138,7 +138,7 @@ TEST_CASE("reorder: renumbered pairs point from the lower to the higher number, 
         REQUIRE(it->touching);
         ++touching, turned += turn;
         CHECK(std::abs(it->xi[0] - c.xi[0]) <= 1e-6 * std::abs(c.xi[0]) + 1e-15);
-        CHECK(std::abs(it->theta_r - (turn ? -c.theta_r : c.theta_r)) <= 1e-6 * std::abs(c.theta_r) + 1e-15);
+        CHECK(std::abs(it->theta_r() - (turn ? -c.theta_r() : c.theta_r())) <= 1e-6 * std::abs(c.theta_r()) + 1e-15);
     }
     CHECK(touching > 200);
     CHECK(turned > touching / 10);

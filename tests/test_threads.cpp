@@ -64,7 +64,6 @@ void checkSameRun(const World& one, const World& many)
     for (size_t n = 0; n < one.contacts().particle.size(); ++n) {
         const Contact &a = one.contacts().particle[n], &b = many.contacts().particle[n];
         REQUIRE(std::memcmp(a.xi, b.xi, sizeof a.xi) == 0);
-        REQUIRE(std::memcmp(&a.theta_r, &b.theta_r, sizeof a.theta_r) == 0);
     }
 }
 
