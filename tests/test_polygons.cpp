@@ -227,3 +227,32 @@ TEST_CASE("a square resting flat on a wall away from the origin: its wall contac
     CHECK(c.point.y() == doctest::Approx(-0.5 * sink).epsilon(1e-3).scale(0));
     CHECK((c.normal - Vec2(0.0, 1.0)).norm() < 1e-12);
 }
+
+TEST_CASE("rolling resistance leaves polygons alone: hexagons fall the same with epsd as without, energy books included")
+{
+    // Rolling acts between discs and between a disc and a wall; a polygon contact's second
+    // slot is its second point's spring, never a rolling spring (Contact::theta_r()).
+    LatticeFillDef fill;
+    fill.x_max_m = 0.06;
+    fill.y_max_m = 0.12;
+    fill.count = 40;
+    const Particles sites = latticeFill(fill, SizeDistributionDef{});
+    Particles p;
+    Rng rng(3);
+    for (size_t i = 0; i < sites.size(); ++i)
+        p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
+    const auto run = [&](const char* rolling) {
+        WorldDef def;
+        def.contact.rolling = rolling;
+        def.energy_balance = true;
+        def.time_step_s = 2e-6;
+        World w(def, p, boxWalls(0.06, 0.12, false));
+        w.advanceTo(0.1);
+        return w;
+    };
+    const World none = run("none"), epsd = run("epsd");
+    REQUIRE(none.contacts().touchingCount() > 20);
+    CHECK(none.energyBalance().contacts.sliding != 0.0);  // contacts slid and parted: the books were used
+    CHECK(std::memcmp(&none.energyBalance(), &epsd.energyBalance(), sizeof(EnergyBalance)) == 0);
+    CHECK(none.particles().pos == epsd.particles().pos);
+}
