@@ -172,7 +172,6 @@ private:
     /// Contact u's bodies parted: its springs reset.
     void apart(Contact& c, size_t u)
     {
-        if (!slices_.seam_particles.empty() && isSeamContact(c, u)) results_[seamRank(u)] = ContactResult{};
         if (energy_on_) {
             // The springs' energy goes with the contact, booked to the slider, so that it leaves
             // the elastic total with a matching loss: the spring + dashpot reset leaves the
@@ -201,7 +200,8 @@ private:
     /// with energy (the points' terms), the contact's into contact_energy_. The energy terms and
     /// the seams are compile-time choices: the one-thread loop without them is the benchmark's.
     template <bool kEnergy, bool kSeams>
-    void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy);
+    /// seam_next: the slice's cursor into ContactSlices::seam_contacts, moved along.
+    void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy, size_t& seam_next);
     /// Ai et al.'s per-contact rolling models (constant torque, EPSD; the caller checks the law
     /// has one) for a disc j and a disc i (or a wall, i < 0): the torque on the first body; e
     /// (may be null) gets the rolling energy terms.
@@ -215,14 +215,12 @@ private:
     void sumSeams();
     void buildSlices();
     /// Seam contact u's place in slices_.seam_contacts, and so in results_.
+    bool isSeam(size_t p) const { return isSeam(slices_.seam_bits.data(), p); }
+    static bool isSeam(const uint64_t* bits, size_t p) { return (bits[p >> 6] >> (p & 63)) & 1; }
     size_t seamRank(size_t u) const
     {
         const auto& list = slices_.seam_contacts;
         return size_t(std::lower_bound(list.begin(), list.end(), uint32_t(u)) - list.begin());
-    }
-    bool isSeamContact(const Contact& c, size_t u) const
-    {
-        return slices_.seam_slot[size_t(c.i)] >= 0 || (u < contacts_.particle.size() && slices_.seam_slot[size_t(c.j)] >= 0);
     }
     void frameForces();
     void rotationCap();
@@ -292,7 +290,9 @@ private:
     /// Rebuilt when the pair lists change; one slice (no seams) with one thread.
     struct ContactSlices {
         std::vector<size_t> particle_begin, pair_begin, wall_begin;  ///< per slice, then the ends
-        std::vector<int32_t> seam_slot;              ///< per particle: its seam index, or -1
+        /// Per particle, one bit: whether it is a seam particle (asked of the seam contacts'
+        /// bodies, and in this build).
+        std::vector<uint64_t> seam_bits;
         std::vector<int32_t> seam_particles;         ///< in index order
         /// The contacts with a seam particle (pair-list entries u, ascending): theirs are the
         /// results kept, results_[rank].

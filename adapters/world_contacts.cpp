@@ -69,7 +69,8 @@ void World::contactForces()
 {
     if (slices_dirty_) buildSlices();
     const size_t slices = slices_.pair_begin.size() - 1;
-    results_.resize(slices_.seam_contacts.size());
+    // Zeroed: a seam contact whose bodies parted adds nothing to the seam sums.
+    results_.assign(slices_.seam_contacts.size(), ContactResult{});
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds.
         parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) { polygons_->turn(p_, size_t(i)); });
@@ -103,17 +104,20 @@ void World::contactSlice(size_t slice)
     }
     const bool seams = !slices_.seam_particles.empty();
     const auto run = [&](size_t begin, size_t end, BlowUp& blow_up) {
+        // The rows come in pair-list order, and so meet the seam contacts in theirs.
+        const std::vector<uint32_t>& seam_contacts = slices_.seam_contacts;
+        size_t seam_next = size_t(std::lower_bound(seam_contacts.begin(), seam_contacts.end(), uint32_t(begin)) - seam_contacts.begin());
         for (size_t b = begin; b < end; b += kBlock) {
             const size_t count = emitContactPoints(b, std::min(end, b + kBlock), points.data(), blow_up);
             if (blow_up.hit) return;
             if (law_.normal == NormalModel::hertz) evaluateContactPoints<true>(points.data(), count, energy);
             else evaluateContactPoints<false>(points.data(), count, energy);
             if (energy)
-                seams ? sumContactPoints<true, true>(points.data(), count, energy)
-                      : sumContactPoints<true, false>(points.data(), count, energy);
+                seams ? sumContactPoints<true, true>(points.data(), count, energy, seam_next)
+                      : sumContactPoints<true, false>(points.data(), count, energy, seam_next);
             else
-                seams ? sumContactPoints<false, true>(points.data(), count, nullptr)
-                      : sumContactPoints<false, false>(points.data(), count, nullptr);
+                seams ? sumContactPoints<false, true>(points.data(), count, nullptr, seam_next)
+                      : sumContactPoints<false, false>(points.data(), count, nullptr, seam_next);
         }
     };
     const size_t n_pair = contacts_.particle.size();
@@ -231,7 +235,7 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
 }
 
 template <bool kEnergy, bool kSeams>
-void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy)
+void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy, size_t& seam_next)
 {
     // Ai et al.'s per-contact models; the paper's cap acts per particle (World::rotationCap).
     const bool rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
@@ -244,7 +248,9 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
     Vec2* const force_sum = p_.force.data();
     double* const torque_sum = p_.torque.data();
     uint16_t* const contact_count = p_.contact_count.data();
-    const int32_t* const seam_slot = slices_.seam_slot.data();
+    const uint64_t* const seam_bits = slices_.seam_bits.data();
+    const uint32_t* const seam_contacts = slices_.seam_contacts.data();
+    const size_t n_seam = slices_.seam_contacts.size();
     Vec2 centre = Vec2::Zero();
     ContactResult out;
     ContactEnergy contact_energy;
@@ -304,9 +310,17 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
         }
         if constexpr (kEnergy) contact_energy_[size_t(r.contact)] = contact_energy;
         // A seam particle's share waits for sumSeams; the other body's is added here, in
-        // pair-list order (its slice owns all its contacts).
-        const bool seam_j = kSeams && seam_slot[j] >= 0, seam_i = kSeams && !wall && seam_slot[i] >= 0;
-        if (seam_i || seam_j) results_[seamRank(size_t(r.contact))] = out;
+        // pair-list order (its slice owns all its contacts). The seam contacts are met in order:
+        // a cursor, not a lookup per contact, finds them (those that parted are passed over).
+        bool seam_i = false, seam_j = false;
+        if constexpr (kSeams) {
+            while (seam_next < n_seam && seam_contacts[seam_next] < uint32_t(r.contact)) ++seam_next;
+            if (seam_next < n_seam && seam_contacts[seam_next] == uint32_t(r.contact)) {
+                results_[seam_next] = out;
+                seam_j = isSeam(seam_bits, size_t(j));
+                seam_i = !wall && isSeam(seam_bits, size_t(i));
+            }
+        }
         if (!seam_j) {
             force_sum[j] += out.force;
             torque_sum[j] += out.torque_second;
@@ -382,20 +396,23 @@ void World::buildSlices()
     for (const std::vector<int32_t>& f : found) cs.seam_particles.insert(cs.seam_particles.end(), f.begin(), f.end());
     std::sort(cs.seam_particles.begin(), cs.seam_particles.end());
     cs.seam_particles.erase(std::unique(cs.seam_particles.begin(), cs.seam_particles.end()), cs.seam_particles.end());
-    cs.seam_slot.assign(np, -1);
-    for (size_t k = 0; k < cs.seam_particles.size(); ++k) cs.seam_slot[size_t(cs.seam_particles[k])] = int32_t(k);
+    cs.seam_bits.assign((np + 63) / 64, 0);
+    for (const int32_t p : cs.seam_particles) cs.seam_bits[size_t(p) >> 6] |= uint64_t(1) << (size_t(p) & 63);
+    const auto seamIndex = [&](int32_t p) {
+        return int32_t(std::lower_bound(cs.seam_particles.begin(), cs.seam_particles.end(), p) - cs.seam_particles.begin());
+    };
     // Their entries, per slice in pair-list order: its pairs, then its walls. Slice after slice
     // that is each one's pair-list order too, as a particle's wall contacts are all in its own.
     std::vector<std::vector<std::pair<int32_t, int32_t>>> entries(slices);  // (seam index, entry)
     parallelSlices(int(slices), parallel(), [&](size_t s) {
         for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u) {
             const Contact& c = contacts_.particle[u];
-            if (cs.seam_slot[size_t(c.i)] >= 0) entries[s].emplace_back(cs.seam_slot[size_t(c.i)], int32_t(2 * u));
-            if (cs.seam_slot[size_t(c.j)] >= 0) entries[s].emplace_back(cs.seam_slot[size_t(c.j)], int32_t(2 * u + 1));
+            if (isSeam(size_t(c.i))) entries[s].emplace_back(seamIndex(c.i), int32_t(2 * u));
+            if (isSeam(size_t(c.j))) entries[s].emplace_back(seamIndex(c.j), int32_t(2 * u + 1));
         }
         for (size_t w = cs.wall_begin[s]; w < cs.wall_begin[s + 1]; ++w) {
-            const int32_t slot = cs.seam_slot[size_t(contacts_.wall[w].i)];
-            if (slot >= 0) entries[s].emplace_back(slot, int32_t(2 * (n_pair + w) + 1));
+            const int32_t p = contacts_.wall[w].i;
+            if (isSeam(size_t(p))) entries[s].emplace_back(seamIndex(p), int32_t(2 * (n_pair + w) + 1));
         }
     });
     // A counting sort by seam particle keeps each one's entries in that order.
