@@ -224,14 +224,14 @@ void World::step()
     contactForces();
     frameForces();
     if (energy_on_) accountStep();
-    rotationCap();
-    kick();
+    kick(true);  // with the cap, particle by particle: one pass, one parallel region
     if (energy_on_) accountCap();
     if (reorder_every_ > 0 && step_ % reorder_every_ == 0) reorderAlongCurve();
 }
 
 void World::computeForces()
 {
+    markLeaving();
     findPairs();
     contactForces();
     frameForces();
@@ -255,21 +255,60 @@ void World::advanceTo(double t_end_s)
     while (time_s_ < t_end_s - 0.5 * dt_) step();
 }
 
-void World::kickDrift()
+namespace {
+
+/// The first half kick and the drift of particles [begin, end). The arrays as parameters: an
+/// Eigen store may alias anything, and would make the compiler reload every array's address
+/// from a struct or closure at each particle.
+void kickDriftRange(size_t begin, size_t end, double h, double dt, Vec2* vel, Vec2* pos, double* omega, double* angle,
+                    const Vec2* force, const double* mass, const double* torque, const double* inertia)
 {
-    const double h = 0.5 * dt_, dt = dt_;
-    // The arrays by local pointer and the closure by value: an Eigen store may alias anything,
-    // and would make the compiler reload every array's address at each particle.
-    Vec2 *vel = p_.vel.data(), *pos = p_.pos.data();
-    double *omega = p_.omega.data(), *angle = p_.angle.data();
-    const Vec2* force = p_.force.data();
-    const double *mass = p_.mass.data(), *torque = p_.torque.data(), *inertia = p_.inertia.data();
-    parallelFor(int64_t(p_.size()), threads_, parallel(), [=](int64_t i) {
+    for (size_t i = begin; i < end; ++i) {
         vel[i] += (h / mass[i]) * force[i];
         omega[i] += h * torque[i] / inertia[i];
         pos[i] += dt * vel[i];
         angle[i] += dt * omega[i];
+    }
+}
+
+/// Particles per chunk of kickDrift: their positions are tested against the fat boxes while
+/// they are still in the first-level cache.
+constexpr size_t kDriftChunk = 512;
+
+} // namespace
+
+void World::kickDrift()
+{
+    // The fat-box test of findPairs comes with the drift, chunk by chunk, in the same parallel
+    // region: it reads only the particles' boxes, which moveWalls (between the two) leaves alone.
+    const size_t n = p_.size();
+    const int slices = parallel() ? threads_ : 1;
+    leaving_.assign(size_t(slices), 0);
+    parallelSlices(slices, parallel(), [&](size_t s) {
+        const size_t end = n * (s + 1) / size_t(slices);
+        bool left = false;
+        for (size_t b = n * s / size_t(slices); b < end; b += kDriftChunk) {
+            const size_t e = std::min(end, b + kDriftChunk);
+            kickDriftRange(b, e, 0.5 * dt_, dt_, p_.vel.data(), p_.pos.data(), p_.omega.data(), p_.angle.data(),
+                           p_.force.data(), p_.mass.data(), p_.torque.data(), p_.inertia.data());
+            left |= leavingFatBoxes(b, e);
+        }
+        leaving_[s] = left;
     });
+}
+
+bool World::leavingFatBoxes(size_t begin, size_t end)
+{
+    return broadphase_.leavingCircles(begin, end, particle_proxy_.data(), p_.pos.data(), p_.radius.data(), p_.vel.data(),
+                                      dt_, particle_moved_.data());
+}
+
+void World::markLeaving()
+{
+    const size_t n = p_.size();
+    const int slices = parallel() ? threads_ : 1;
+    leaving_.assign(size_t(slices), 0);
+    parallelSlices(slices, parallel(), [&](size_t s) { leaving_[s] = leavingFatBoxes(n * s / size_t(slices), n * (s + 1) / size_t(slices)); });
 }
 
 void World::moveWalls()
@@ -298,17 +337,9 @@ void World::findPairs()
 {
     bool any = false;
     for (uint8_t m : wall_moved_) any |= m != 0;
-    // Which particles left their fat boxes: a read-only test on all threads. Then the tree takes
-    // them one at a time in index order, as when every particle went through move().
-    const size_t n = p_.size();
-    const auto leaving = [&](size_t begin, size_t end) {
-        return broadphase_.leavingCircles(begin, end, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
-                                          p_.vel.data(), dt_, particle_moved_.data());
-    };
-    const int slices = parallel() ? threads_ : 1;
-    std::vector<uint8_t> left(static_cast<size_t>(slices));
-    parallelSlices(slices, parallel(), [&](size_t s) { left[s] = leaving(n * s / size_t(slices), n * (s + 1) / size_t(slices)); });
-    if (std::find(left.begin(), left.end(), 1) != left.end())
+    // Which particles left their fat boxes (kickDrift or markLeaving, on all threads). The tree
+    // takes them one at a time in index order, as when every particle went through move().
+    if (std::find(leaving_.begin(), leaving_.end(), 1) != leaving_.end())
         for (size_t i = 0; i < p_.size(); ++i) {
             if (!particle_moved_[i]) continue;
             const Vec2 r(p_.radius[i], p_.radius[i]);
@@ -338,32 +369,25 @@ void World::overlapBlowUp(int i, double overlap, double r, int other, int wall) 
         100.0 * overlap / r, 100.0 * max_overlap_fraction_, dt_, limit_.critical_s, k_n));
 }
 
-void World::rotationCap()
+World::RotationCap World::rotationCapPass()
 {
-    if (!isParticleCap(law_.rolling)) return;
-    const int64_t n = int64_t(p_.size());
+    if (!isParticleCap(law_.rolling)) return RotationCap{};
     if (energy_on_) cap_torque_.resize(p_.size());
-    // The arrays by local pointer: a store to `locked` (a byte) may alias anything, and would
-    // make the compiler reload every array's address from the World at each particle.
-    const RollingModel model = law_.rolling;
-    const int32_t* shape = p_.shape.data();
-    const double *mass = p_.mass.data(), *radius = p_.radius.data();
-    const double alpha = law_.alpha, g = cap_g_;
-    double* torque = p_.torque.data();
-    uint8_t* locked = p_.locked.data();
-    double* cap_torque = energy_on_ ? cap_torque_.data() : nullptr;
-    parallelFor(n, threads_, parallel(), [=](int64_t i) {
-        if (shape[i] >= 0) return;  // not a disc: the cap stands in for angularity; polygons have their own
-        if (cap_torque) cap_torque[i] = torque[i];
-        // rotationLimit(i), the same product in the same order, from the arrays it is made of.
-        const RotationCapResult r = applyRotationCap(model, torque[i], alpha * mass[i] * g * radius[i]);
-        torque[i] = r.torque;
-        locked[i] = r.locked;
-    });
+    return RotationCap{law_.rolling,    p_.shape.data(), p_.mass.data(), p_.radius.data(), law_.alpha, cap_g_,
+                       p_.torque.data(), p_.locked.data(), energy_on_ ? cap_torque_.data() : nullptr};
 }
 
-void World::kick()
+void World::rotationCap()
 {
+    const RotationCap cap = rotationCapPass();
+    if (cap.model == RollingModel::none) return;
+    parallelFor(int64_t(p_.size()), threads_, parallel(), [=](int64_t i) { cap(i); });
+}
+
+void World::kick(bool with_cap)
+{
+    const RotationCap cap = with_cap ? rotationCapPass() : RotationCap{};
+    const bool capped = cap.model != RollingModel::none;
     const double h = 0.5 * dt_, locked_spin = locked_spin_;
     const int64_t n = int64_t(p_.size());
     const bool cap_loss = energy_on_ && isParticleCap(law_.rolling);
@@ -376,6 +400,7 @@ void World::kick()
     const uint8_t* locked = p_.locked.data();
     // The first particle with a non-finite state, n when none.
     const int64_t bad = parallelFirst(n, threads_, parallel(), [=](int64_t i) {
+        if (capped) cap(i);
         const double omega_half = omega[i];
         vel[i] += (h / mass[i]) * force[i];
         omega[i] = locked[i] ? locked_spin : omega[i] + h * torque[i] / inertia[i];

@@ -1,15 +1,16 @@
 #pragma once
 // The DEM world: particles, walls, contacts, and the step as a sequence of named stages.
 //
-//   kickDrift        v += dt/2 F/m, x += dt v                 (velocity Verlet, first half)
+//   kickDrift        v += dt/2 F/m, x += dt v                 (velocity Verlet, first half),
+//                    and which particles left their fat boxes
 //   moveWalls        prescribed wall motion, removals
 //   findPairs        Box2D tree -> candidate pairs (contact_list.h)
 //   contactForces    blocks of pairs: emit points -> normal, damping, tangential -> sum per
 //                    contact (+ rolling); then each particle's sum, in pair-list order
 //                    (world_contacts.cpp; the same with any number of threads)
 //   frameForces      fictitious forces of a moving frame (a rolling hold), when one is set
-//   rotationCap      the paper's cap on the summed moment (per particle)
-//   kick             v += dt/2 F/m, checks for NaN / runaway overlap
+//   kick             the paper's cap on the summed moment (per particle), then
+//                    v += dt/2 F/m; checks for NaN / runaway overlap
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -146,8 +147,13 @@ public:
                  const std::vector<Contact>& particle_contacts, const std::vector<WallContact>& wall_contacts);
 
 private:
+    /// With the fat-box test of findPairs (markLeaving's), in the same pass.
     void kickDrift();
     void moveWalls();
+    /// Which particles left their fat boxes, into particle_moved_ and leaving_ (per slice).
+    void markLeaving();
+    bool leavingFatBoxes(size_t begin, size_t end);
+    std::vector<uint8_t> leaving_;  ///< per slice of markLeaving: whether one of its particles left
     void findPairs();
     /// A stop found while emitting points (an overlap beyond max_overlap_fraction), reported
     /// after the parallel pass so that the first one in pair order is the one named.
@@ -223,8 +229,31 @@ private:
         return size_t(std::lower_bound(list.begin(), list.end(), uint32_t(u)) - list.begin());
     }
     void frameForces();
+    /// The paper's cap on particle i's summed moment, by local pointer: a store to `locked` (a
+    /// byte) may alias anything, and would make the compiler reload every array's address from
+    /// the World at each particle. model none: no cap (another rolling law, or rolling none).
+    struct RotationCap {
+        RollingModel model = RollingModel::none;
+        const int32_t* shape = nullptr;
+        const double *mass = nullptr, *radius = nullptr;
+        double alpha = 0, g = 0;
+        double* torque = nullptr;
+        uint8_t* locked = nullptr;
+        double* cap_torque = nullptr;  ///< the torque before the cap, for the energy balance (null: not kept)
+        void operator()(int64_t i) const
+        {
+            if (shape[i] >= 0) return;  // not a disc: the cap stands in for angularity; polygons have their own
+            if (cap_torque) cap_torque[i] = torque[i];
+            // rotationLimit(i), the same product in the same order, from the arrays it is made of.
+            const RotationCapResult r = applyRotationCap(model, torque[i], alpha * mass[i] * g * radius[i]);
+            torque[i] = r.torque;
+            locked[i] = r.locked;
+        }
+    };
+    RotationCap rotationCapPass();
     void rotationCap();
-    void kick();
+    /// with_cap: each particle's moment capped first (rotationCap), in the same pass.
+    void kick(bool with_cap);
     /// Reordering (world_reorder.cpp): particle new takes the state of particle order[new]
     /// (arrays and ids); returns the inverse map, old index -> new.
     std::vector<int32_t> permuteParticles(const std::vector<int32_t>& order);
