@@ -205,8 +205,8 @@ private:
     /// both bodies, or kept in results_ for a seam particle's sum (kSeams: more than one slice);
     /// with energy (the points' terms), the contact's into contact_energy_. The energy terms and
     /// the seams are compile-time choices: the one-thread loop without them is the benchmark's.
-    template <bool kEnergy, bool kSeams>
     /// seam_next: the slice's cursor into ContactSlices::seam_contacts, moved along.
+    template <bool kEnergy, bool kSeams>
     void sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy, size_t& seam_next);
     /// Ai et al.'s per-contact rolling models (constant torque, EPSD; the caller checks the law
     /// has one) for a disc j and a disc i (or a wall, i < 0): the torque on the first body; e
@@ -220,9 +220,10 @@ private:
     /// The seam particles' force and torque: gravity plus their contacts' results, in pair-list order.
     void sumSeams();
     void buildSlices();
-    /// Seam contact u's place in slices_.seam_contacts, and so in results_.
+    /// Whether particle p is a seam particle (ContactSlices::seam_bits).
     bool isSeam(size_t p) const { return isSeam(slices_.seam_bits.data(), p); }
     static bool isSeam(const uint64_t* bits, size_t p) { return (bits[p >> 6] >> (p & 63)) & 1; }
+    /// Seam contact u's place in slices_.seam_contacts, and so in results_.
     size_t seamRank(size_t u) const
     {
         const auto& list = slices_.seam_contacts;
@@ -320,7 +321,7 @@ private:
     struct ContactSlices {
         std::vector<size_t> particle_begin, pair_begin, wall_begin;  ///< per slice, then the ends
         /// Per particle, one bit: whether it is a seam particle (asked of the seam contacts'
-        /// bodies, and in this build).
+        /// bodies, and by buildSlices).
         std::vector<uint64_t> seam_bits;
         std::vector<int32_t> seam_particles;         ///< in index order
         /// The contacts with a seam particle (pair-list entries u, ascending): theirs are the
