@@ -216,7 +216,7 @@ void World::initContact(Contact& c, bool wall) const
 
 void World::step()
 {
-    kickDrift();
+    kickDrift(true);
     time_s_ += dt_;
     ++step_;
     moveWalls();
@@ -224,14 +224,14 @@ void World::step()
     contactForces();
     frameForces();
     if (energy_on_) accountStep();
-    kick(true);  // with the cap, particle by particle: one pass, one parallel region
+    kick();
     if (energy_on_) accountCap();
     if (reorder_every_ > 0 && step_ % reorder_every_ == 0) reorderAlongCurve();
 }
 
 void World::computeForces()
 {
-    markLeaving();
+    kickDrift(false);
     findPairs();
     contactForces();
     frameForces();
@@ -277,7 +277,7 @@ constexpr size_t kDriftChunk = 512;
 
 } // namespace
 
-void World::kickDrift()
+void World::kickDrift(bool drift)
 {
     // The fat-box test of findPairs comes with the drift, chunk by chunk, in the same parallel
     // region: it reads only the particles' boxes, which moveWalls (between the two) leaves alone.
@@ -289,26 +289,14 @@ void World::kickDrift()
         bool left = false;
         for (size_t b = n * s / size_t(slices); b < end; b += kDriftChunk) {
             const size_t e = std::min(end, b + kDriftChunk);
-            kickDriftRange(b, e, 0.5 * dt_, dt_, p_.vel.data(), p_.pos.data(), p_.omega.data(), p_.angle.data(),
-                           p_.force.data(), p_.mass.data(), p_.torque.data(), p_.inertia.data());
-            left |= leavingFatBoxes(b, e);
+            if (drift)
+                kickDriftRange(b, e, 0.5 * dt_, dt_, p_.vel.data(), p_.pos.data(), p_.omega.data(), p_.angle.data(),
+                               p_.force.data(), p_.mass.data(), p_.torque.data(), p_.inertia.data());
+            left |= broadphase_.leavingCircles(b, e, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
+                                               p_.vel.data(), dt_, particle_moved_.data());
         }
         leaving_[s] = left;
     });
-}
-
-bool World::leavingFatBoxes(size_t begin, size_t end)
-{
-    return broadphase_.leavingCircles(begin, end, particle_proxy_.data(), p_.pos.data(), p_.radius.data(), p_.vel.data(),
-                                      dt_, particle_moved_.data());
-}
-
-void World::markLeaving()
-{
-    const size_t n = p_.size();
-    const int slices = parallel() ? threads_ : 1;
-    leaving_.assign(size_t(slices), 0);
-    parallelSlices(slices, parallel(), [&](size_t s) { leaving_[s] = leavingFatBoxes(n * s / size_t(slices), n * (s + 1) / size_t(slices)); });
 }
 
 void World::moveWalls()
@@ -337,7 +325,7 @@ void World::findPairs()
 {
     bool any = false;
     for (uint8_t m : wall_moved_) any |= m != 0;
-    // Which particles left their fat boxes (kickDrift or markLeaving, on all threads). The tree
+    // Which particles left their fat boxes (kickDrift, on all threads). The tree
     // takes them one at a time in index order, as when every particle went through move().
     if (std::find(leaving_.begin(), leaving_.end(), 1) != leaving_.end())
         for (size_t i = 0; i < p_.size(); ++i) {
@@ -384,9 +372,10 @@ void World::rotationCap()
     parallelFor(int64_t(p_.size()), threads_, parallel(), [=](int64_t i) { cap(i); });
 }
 
-void World::kick(bool with_cap)
+void World::kick()
 {
-    const RotationCap cap = with_cap ? rotationCapPass() : RotationCap{};
+    // The paper's cap first, particle by particle in the same pass: one parallel region, not two.
+    const RotationCap cap = rotationCapPass();
     const bool capped = cap.model != RollingModel::none;
     const double h = 0.5 * dt_, locked_spin = locked_spin_;
     const int64_t n = int64_t(p_.size());

@@ -147,13 +147,12 @@ public:
                  const std::vector<Contact>& particle_contacts, const std::vector<WallContact>& wall_contacts);
 
 private:
-    /// With the fat-box test of findPairs (markLeaving's), in the same pass.
-    void kickDrift();
+    /// The first half kick and the drift (drift false: not, as in computeForces), with the
+    /// fat-box test of findPairs in the same pass: which particles left their fat boxes, into
+    /// particle_moved_ and leaving_.
+    void kickDrift(bool drift);
+    std::vector<uint8_t> leaving_;  ///< per slice of kickDrift: whether one of its particles left
     void moveWalls();
-    /// Which particles left their fat boxes, into particle_moved_ and leaving_ (per slice).
-    void markLeaving();
-    bool leavingFatBoxes(size_t begin, size_t end);
-    std::vector<uint8_t> leaving_;  ///< per slice of markLeaving: whether one of its particles left
     void findPairs();
     /// A stop found while emitting points (an overlap beyond max_overlap_fraction), reported
     /// after the parallel pass so that the first one in pair order is the one named.
@@ -253,8 +252,8 @@ private:
     };
     RotationCap rotationCapPass();
     void rotationCap();
-    /// with_cap: each particle's moment capped first (rotationCap), in the same pass.
-    void kick(bool with_cap);
+    /// Each particle's moment capped first (RotationCap), in the same pass.
+    void kick();
     /// Reordering (world_reorder.cpp): particle new takes the state of particle order[new]
     /// (arrays and ids); returns the inverse map, old index -> new.
     std::vector<int32_t> permuteParticles(const std::vector<int32_t>& order);

@@ -237,7 +237,7 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
 template <bool kEnergy, bool kSeams>
 void World::sumContactPoints(const ContactPointRow* rows, size_t count, const ContactEnergy* energy, size_t& seam_next)
 {
-    // Ai et al.'s per-contact models; the paper's cap acts per particle (World::rotationCap).
+    // Ai et al.'s per-contact models; the paper's cap acts per particle (World::RotationCap).
     const bool rolling = law_.rolling == RollingModel::constant_torque || law_.rolling == RollingModel::epsd;
     // By local pointer: an Eigen store or a byte store may alias anything, and would make the
     // compiler reload every array's address at each point.

@@ -11,7 +11,7 @@
 namespace oh {
 namespace {
 
-constexpr char kMagic[16] = "orehold-state-4";  // 4: 64-byte contacts (wall contacts alone keep normal and point), no m_lim
+constexpr char kMagic[16] = "orehold-state-4";  // 4: 56-byte contacts (wall contacts alone keep normal and point), no m_lim
 
 template <class T>
 void put(std::ostream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
