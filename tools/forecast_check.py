@@ -3,17 +3,21 @@
 `orehold check` (the forecast, from its calibration on this machine) and then `orehold run
 --threads 1` (the forecast is a one-thread one) on each of scenarios/**/*.toml, and prints a
 Markdown table: the forecasts of check and of the run (each calibrates), the time loop's wall time (summary.json run_time.actual_s), its CPU
-time, the process's wall time, and actual/forecast. Long scenarios run shortened by the --set
+time, the process's wall time, and actual/forecast; then each settle phase's simulated length,
+actual against forecast (the run's series.csv against check's phases), and their median ratio:
+the settle model's own error, apart from the rate's. Long scenarios run shortened by the --set
 of SHORTEN below; check sees the same --set, so the forecast is for the run that is made.
 Exits 1 when a ratio lies outside [1/2, 2].
 
   tools/forecast_check.py [--bin build/orehold] [--only NAME[,NAME...]] [--keep DIR]
 """
 import argparse
+import csv
 import json
 import pathlib
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -47,6 +51,32 @@ def forecast_of(check_text):
     return float(m.group(1))
 
 
+def forecast_settles(check_text):
+    """check's settle phases, in order: their expected simulated seconds."""
+    return [float(m.group(1)) for m in re.finditer(r"^\s+(?:final )?settle(?: layer \d+)?\s+(\S+) s simulated", check_text, re.M)]
+
+
+def actual_settles(out, summary):
+    """Each settle phase's simulated seconds: a layer's from the series' count rising in the fill
+    (phase 0) to the next layer or the fill's end; a lattice's, the fill; any other (a pour's
+    settle, a final settle), what remains of settle_time_s."""
+    timings = summary["timings"]
+    if summary["scenario"]["particles"]["fill"] == "pour" or summary["scenario"]["procedure"].get("start_from"):
+        return [timings["settle_time_s"]] if timings["settle_phases"] else []
+    starts, last = [], None
+    with open(out / "series.csv") as f:
+        for r in csv.DictReader(f):
+            n, t = int(r["particles"]), float(r["t_s"])
+            if r["phase"] == "0" and (last is None or n > last) and (not starts or t > starts[-1]):
+                starts.append(t)
+            last = n
+    phases = timings["settle_phases"]
+    fill = [b - a for a, b in zip(starts, starts[1:] + [timings["events_start_s"]])][:phases] if phases else []
+    if len(fill) < phases:
+        fill.append(timings["settle_time_s"] - sum(fill))
+    return fill
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", default=str(ROOT / "build" / "orehold"))
@@ -56,7 +86,7 @@ def main():
     only = set(filter(None, a.only.split(",")))
     files = sorted(p for p in (ROOT / "scenarios").rglob("*.toml") if not only or p.stem in only)
     work = pathlib.Path(a.keep or tempfile.mkdtemp(prefix="forecast_check_"))
-    rows, outside = [], []
+    rows, outside, phase_ratios = [], [], []
     try:
         for f in files:
             sets = SHORTEN.get(f.stem, [])
@@ -79,13 +109,16 @@ def main():
                 failed(f"run exited {run.returncode}", run.stderr)
                 continue
             summary = json.loads((out / "summary.json").read_text())
+            settles = list(zip(actual_settles(out, summary), forecast_settles(check.stdout)))
+            phase_ratios.extend(a / f for a, f in settles if f > 0)
             rt, tm = summary["run_time"], summary["timings"]
             settle_max = summary["scenario"]["procedure"]["settle_max_s"]
             settle_share = tm["settle_time_s"] / (tm["settle_phases"] * settle_max) if tm["settle_phases"] and settle_max else 0
             forecast = rt["forecast_s"]  # the run's own calibration; check's is printed beside it
             ratio = rt["actual_s"] / forecast
             rows.append((f.relative_to(ROOT / "scenarios"), " ".join(sets), summary["derived"]["particles"], checked,
-                         forecast, rt["actual_s"], rt["cpu_s"], process_s, ratio, settle_share))
+                         forecast, rt["actual_s"], rt["cpu_s"], process_s, ratio, settle_share,
+                         " ".join(f"{a:.2g}/{f:.2g}" for a, f in settles) or "-"))
             if not 0.5 <= ratio <= 2.0:
                 outside.append(str(f.relative_to(ROOT)))
             print(f"{f.stem}: forecast {forecast:.3g} s, actual {rt['actual_s']:.3g} s, ratio {ratio:.2f}", file=sys.stderr)
@@ -93,14 +126,17 @@ def main():
         if not a.keep:
             shutil.rmtree(work, ignore_errors=True)
     print("| scenario | shortened by | particles | check's forecast s | run's forecast s | actual s (loop, wall) | CPU s "
-          "| process s | actual/forecast | settle share of settle_max |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "| process s | actual/forecast | settle share of settle_max | settle phases s, actual/forecast |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if len(r) == 2:
-            print(f"| {r[0]} | {r[1]} |||||||||")
+            print(f"| {r[0]} | {r[1]} ||||||||||")
             continue
         print(f"| {r[0]} | {r[1] or '-'} | {r[2]} | {r[3]:.3g} | {r[4]:.3g} | {r[5]:.3g} | {r[6]:.3g} | {r[7]:.3g} "
-              f"| {r[8]:.2f} | {r[9]:.2f} |")
+              f"| {r[8]:.2f} | {r[9]:.2f} | {r[10]} |")
+    if phase_ratios:
+        print(f"\nsettle phases: median actual/forecast {statistics.median(phase_ratios):.2f} over {len(phase_ratios)} "
+              f"(range {min(phase_ratios):.2f} to {max(phase_ratios):.2f})")
     if outside:
         print(f"\noutside [1/2, 2]: {', '.join(outside)}")
     return 1 if outside else 0
