@@ -8,12 +8,13 @@
 
 namespace oh {
 
-/// A convex, counter-clockwise outline in a pair-local frame: v[k] (m), the unit outward
-/// normal n[k] of the edge from v[k] to v[k + 1], and the centroid (any point well inside).
+/// A convex, counter-clockwise outline: v[k] (m), the unit outward normal n[k] of the edge from
+/// v[k] to v[k + 1], its offset plane[k] = n[k].v[k] (m), and the centroid (any point well inside).
 struct ConvexOutline {
     int count = 0;
     const Vec2* v = nullptr;
     const Vec2* n = nullptr;
+    const double* plane = nullptr;
     Vec2 centre = Vec2::Zero();
     double inradius = 0; ///< m, from the centre to the nearest face (0 is allowed: a weaker bound)
 };

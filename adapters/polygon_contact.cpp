@@ -15,12 +15,15 @@
 
 namespace oh {
 
-/// A polygon's pose in one step: its vertices and face normals turned about the centroid (m,
-/// unit).
+/// A polygon's pose in one step: its vertices where they stand (m), its unit face normals, and
+/// each face's offset normal[k].v[k] (m), so that a pair's separations need no per-pair moves.
+/// World coordinates in double: at 100 m from the origin a difference rounds at 1e-14 m, far
+/// below any overlap the contact law resolves.
 struct Box2dPolygons::Pose {
     int count = 0;
-    Vec2 turned[kMaxPolygonVertices];
+    Vec2 v[kMaxPolygonVertices];
     Vec2 normal[kMaxPolygonVertices];
+    double plane[kMaxPolygonVertices];
 };
 
 namespace {
@@ -172,8 +175,13 @@ void Box2dPolygons::turn(const Particles& p, size_t i)
     const double c = std::cos(p.angle[i]), sn = std::sin(p.angle[i]);
     const auto turned = [c, sn](const Vec2& v) { return Vec2(c * v.x() - sn * v.y(), sn * v.x() + c * v.y()); };
     const Vec2* n = table_->normals[size_t(p.shape[i])].data();
+    const Vec2 at = p.pos[i];
     q.count = s.count;
-    for (int k = 0; k < s.count; ++k) q.turned[k] = turned(s.v[k]), q.normal[k] = turned(n[k]);
+    for (int k = 0; k < s.count; ++k) {
+        q.v[k] = at + turned(s.v[k]);
+        q.normal[k] = turned(n[k]);
+        q.plane[k] = q.normal[k].dot(q.v[k]);
+    }
 }
 
 namespace {
@@ -190,7 +198,7 @@ Outline outlineOf(const Particles& p, int i, const Vec2& origin, const Box2dPoly
     o.pose = &t.poses[size_t(i)];
     o.inradius = t.inradius[size_t(p.shape[i])];
     o.count = o.pose->count;
-    for (int k = 0; k < o.count; ++k) o.v[k] = o.centre + o.pose->turned[k];
+    for (int k = 0; k < o.count; ++k) o.v[k] = o.pose->v[k] - origin;
     return o;
 }
 
@@ -212,19 +220,13 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPo
     const double reach = p.radius[i] + p.radius[j];
     if ((p.pos[j] - origin).squaredNorm() >= reach * reach) return ManifoldContact{};
     if (!p.isDisc(i) && !p.isDisc(j)) {
-        // The frame's origin is i's centroid: i's turned vertices are its outline as they stand,
-        // and only j's are moved (no Outline copies: the profile's third largest cost).
+        // Both poses as they stand: no copies of the outlines (the profile's third largest cost).
         const Pose& pa = t.poses[size_t(i)];
         const Pose& pb = t.poses[size_t(j)];
-        const Vec2 d = p.pos[j] - origin;
-        Vec2 vb[kMaxPolygonVertices];
-        for (int k = 0; k < pb.count; ++k) vb[k] = d + pb.turned[k];
         // Box2D's tolerance for the reference face, in metres.
-        ManifoldContact out = collidePolygons({pa.count, pa.turned, pa.normal, Vec2::Zero(), t.inradius[size_t(p.shape[i])]},
-                                              {pb.count, vb, pb.normal, d, t.inradius[size_t(p.shape[j])]},
-                                              0.1 * b2_linearSlop / s, axis);
-        for (int k = 0; k < out.count; ++k) out.point[k] += origin;
-        return out;
+        return collidePolygons({pa.count, pa.v, pa.normal, pa.plane, p.pos[i], t.inradius[size_t(p.shape[i])]},
+                               {pb.count, pb.v, pb.normal, pb.plane, p.pos[j], t.inradius[size_t(p.shape[j])]},
+                               0.1 * b2_linearSlop / s, axis);
     }
     const b2Transform xa = transformOf(p, i, Vec2::Zero(), s);
     const b2Transform xb = transformOf(p, j, p.pos[j] - origin, s);

@@ -1,10 +1,10 @@
 #pragma once
-// Contact geometry of polygons: polygon pairs in double (polygon_clip.h, Box2D's method), a
-// polygon against a disc or a wall from Box2D's manifolds (b2CollidePolygonAndCircle,
-// b2CollideEdgeAndPolygon). Each pair is evaluated in a frame local to
-// it (origin at the first body, Box2D length units), so that float keeps its precision for the
-// overlap: about 1e-7 of a particle size, not of the distance from the world origin. Polygon and
-// edge skins (m_radius) are set to 0: the overlap is the true one.
+// Contact geometry of polygons: polygon pairs in double (polygon_clip.h, Box2D's method) on the
+// poses as they stand, a polygon against a disc or a wall from Box2D's manifolds
+// (b2CollidePolygonAndCircle, b2CollideEdgeAndPolygon). Box2D's pairs are evaluated in a frame
+// local to them (origin at the first body, Box2D length units), so that float keeps its precision
+// for the overlap: about 1e-7 of a particle size, not of the distance from the world origin.
+// Polygon and edge skins (m_radius) are set to 0: the overlap is the true one.
 #include <cstdint>
 #include <memory>
 
@@ -22,7 +22,8 @@ struct ManifoldContact {
 
 /// The particles' shapes as Box2D polygons in Box2D length units, built once (shapes change only
 /// when particles are added, removed or restored) rather than for every pair at every step, and
-/// each polygon's pose (its turned vertices and face normals), set once per step by turn().
+/// each polygon's pose (its vertices where they stand, face normals and offsets), set once per
+/// step by turn().
 class Box2dPolygons {
 public:
     Box2dPolygons(const Particles& p, double units_per_m);
@@ -31,8 +32,8 @@ public:
     struct Pose;
     const Table& table() const { return *table_; }
     double unitsPerMetre() const { return scale_; }
-    /// Sets polygon i's pose from its angle (a disc: nothing). Call it for every particle after
-    /// the angles change and before the manifolds; each call writes only entry i, so the calls
+    /// Sets polygon i's pose from its position and angle (a disc: nothing). Call it for every
+    /// particle after they move and before the manifolds; each call writes only entry i, so the calls
     /// may run on several threads. The profile's largest cost was this turning, redone for
     /// every pair: two sines and cosines and all vertices of both bodies.
     void turn(const Particles& p, size_t i);
