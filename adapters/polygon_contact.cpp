@@ -173,14 +173,18 @@ void Box2dPolygons::turn(const Particles& p, size_t i)
     Pose& q = table_->poses[i];
     const PolygonShape& s = p.shapes[size_t(p.shape[i])];
     const double c = std::cos(p.angle[i]), sn = std::sin(p.angle[i]);
-    const auto turned = [c, sn](const Vec2& v) { return Vec2(c * v.x() - sn * v.y(), sn * v.x() + c * v.y()); };
     const Vec2* n = table_->normals[size_t(p.shape[i])].data();
-    const Vec2 at = p.pos[i];
+    const double at_x = p.pos[i].x(), at_y = p.pos[i].y();
     q.count = s.count;
+    // In scalars, stored one coordinate at a time: a Vec2 built from two doubles went through the
+    // stack, and each read of it back waited on two 8-byte stores (most of this function's time).
     for (int k = 0; k < s.count; ++k) {
-        q.v[k] = at + turned(s.v[k]);
-        q.normal[k] = turned(n[k]);
-        q.plane[k] = q.normal[k].dot(q.v[k]);
+        const double x = s.v[k].x(), y = s.v[k].y(), nx = n[k].x(), ny = n[k].y();
+        const double vx = at_x + (c * x - sn * y), vy = at_y + (sn * x + c * y);
+        const double tx = c * nx - sn * ny, ty = sn * nx + c * ny;
+        q.v[k].x() = vx, q.v[k].y() = vy;
+        q.normal[k].x() = tx, q.normal[k].y() = ty;
+        q.plane[k] = tx * vx + ty * vy;
     }
 }
 
