@@ -184,6 +184,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_paper_short.cpp
     tests/test_polygon_clip.cpp
     tests/test_polygons.cpp
+    tests/test_sin_cos.cpp
     tests/test_pour.cpp
     tests/test_rolling.cpp
     tests/test_reorder.cpp

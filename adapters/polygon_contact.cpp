@@ -7,6 +7,7 @@
 
 #include "contact_geometry.h"
 #include "polygon_clip.h"
+#include "sin_cos.h"
 
 #include <box2d/b2_circle_shape.h>
 #include <box2d/b2_collision.h>
@@ -162,17 +163,29 @@ Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(st
         table_->inradius.push_back(in);
     }
     if (!p.shapes.empty()) table_->poses.resize(p.size());
-    for (size_t i = 0; i < p.size(); ++i) turn(p, i);
+    turn(p, 0, p.size());
 }
 
 Box2dPolygons::~Box2dPolygons() = default;
 
-void Box2dPolygons::turn(const Particles& p, size_t i)
+void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
 {
-    if (p.isDisc(i)) return;
+    // The sines and cosines of a batch first, in a loop of their own: side by side they cost a
+    // quarter of one at a time (sin_cos.h).
+    constexpr size_t kBatch = 64;
+    double sines[kBatch], cosines[kBatch];
+    for (size_t b = begin; b < end; b += kBatch) {
+        const size_t e = std::min(end, b + kBatch);
+        for (size_t i = b; i < e; ++i) sinCos(p.angle[i], sines[i - b], cosines[i - b]);
+        for (size_t i = b; i < e; ++i)
+            if (!p.isDisc(i)) turnOne(p, i, sines[i - b], cosines[i - b]);
+    }
+}
+
+void Box2dPolygons::turnOne(const Particles& p, size_t i, double sn, double c)
+{
     Pose& q = table_->poses[i];
     const PolygonShape& s = p.shapes[size_t(p.shape[i])];
-    const double c = std::cos(p.angle[i]), sn = std::sin(p.angle[i]);
     const Vec2* n = table_->normals[size_t(p.shape[i])].data();
     const double at_x = p.pos[i].x(), at_y = p.pos[i].y();
     q.count = s.count;

@@ -32,13 +32,15 @@ public:
     struct Pose;
     const Table& table() const { return *table_; }
     double unitsPerMetre() const { return scale_; }
-    /// Sets polygon i's pose from its position and angle (a disc: nothing). Call it for every
-    /// particle after they move and before the manifolds; each call writes only entry i, so the calls
-    /// may run on several threads. The profile's largest cost was this turning, redone for
-    /// every pair: two sines and cosines and all vertices of both bodies.
-    void turn(const Particles& p, size_t i);
+    /// Sets the poses of polygons begin to end from their positions and angles (discs: nothing).
+    /// Call it for every particle after they move and before the manifolds; each call writes only
+    /// its own entries, so calls on disjoint ranges may run on several threads. The profile's
+    /// largest cost was this turning, redone for every pair: two sines and cosines and all
+    /// vertices of both bodies.
+    void turn(const Particles& p, size_t begin, size_t end);
 
 private:
+    void turnOne(const Particles& p, size_t i, double sin_angle, double cos_angle);
     std::unique_ptr<Table> table_;
     double scale_;
 };

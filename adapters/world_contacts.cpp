@@ -72,8 +72,13 @@ void World::contactForces()
     // Zeroed: a seam contact whose bodies parted adds nothing to the seam sums.
     results_.assign(slices_.seam_contacts.size(), ContactResult{});
     if (!p_.shapes.empty()) {
-        // Each polygon turned once here rather than once per pair in the manifolds.
-        parallelFor(int64_t(p_.size()), threads_, parallel(), [&](int64_t i) { polygons_->turn(p_, size_t(i)); });
+        // Each polygon turned once here rather than once per pair in the manifolds, in chunks
+        // (each chunk's sines and cosines side by side).
+        constexpr size_t kTurnChunk = 256;
+        const size_t n = p_.size();
+        parallelFor(int64_t((n + kTurnChunk - 1) / kTurnChunk), threads_, parallel(), [&](int64_t k) {
+            polygons_->turn(p_, size_t(k) * kTurnChunk, std::min(n, size_t(k + 1) * kTurnChunk));
+        });
     }
     blow_ups_.assign(2 * slices, BlowUp{});
     block_points_.resize(slices);
