@@ -72,7 +72,8 @@ double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
 /// Keeps the part of segment [p0, p1] (feature keys k0, k1) where n.x <= offset, Box2D's
 /// b2ClipSegmentToLine: the kept end points first, then the cut point, which belongs to reference
 /// vertex `ref_vertex` and the incident vertex of k0. False when fewer than two points are left.
-/// In registers (the arrays of Box2D's version went through memory: the profile's largest line).
+/// In registers: the arrays of Box2D's version went through memory, among the profile's
+/// costliest lines.
 [[gnu::always_inline]] inline bool clipToLine(Vec2& p0, uint32_t& k0, Vec2& p1, uint32_t& k1, const Vec2& n, double offset,
                                               int ref_vertex)
 {

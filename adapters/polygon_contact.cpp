@@ -171,7 +171,7 @@ Box2dPolygons::~Box2dPolygons() = default;
 void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
 {
     // The sines and cosines of a batch first, in a loop of their own: side by side they cost a
-    // quarter of one at a time (sin_cos.h).
+    // quarter of one at a time (sin_cos.h). A disc's too: no branch in that loop.
     constexpr size_t kBatch = 64;
     double sines[kBatch], cosines[kBatch];
     for (size_t b = begin; b < end; b += kBatch) {
