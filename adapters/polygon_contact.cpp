@@ -163,6 +163,7 @@ Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(st
         table_->inradius.push_back(in);
     }
     if (!p.shapes.empty()) table_->poses.resize(p.size());
+    boxes_.resize(p.size());
     turn(p, 0, p.size());
 }
 
@@ -177,8 +178,14 @@ void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
     for (size_t b = begin; b < end; b += kBatch) {
         const size_t e = std::min(end, b + kBatch);
         for (size_t i = b; i < e; ++i) sinCos(p.angle[i], sines[i - b], cosines[i - b]);
-        for (size_t i = b; i < e; ++i)
-            if (!p.isDisc(i)) turnOne(p, i, sines[i - b], cosines[i - b]);
+        for (size_t i = b; i < e; ++i) {
+            if (!p.isDisc(i)) {
+                turnOne(p, i, sines[i - b], cosines[i - b]);
+                continue;
+            }
+            const double r = p.radius[i];
+            boxes_[i] = Box{p.pos[i].x() - r, p.pos[i].y() - r, p.pos[i].x() + r, p.pos[i].y() + r};
+        }
     }
 }
 
@@ -189,6 +196,7 @@ void Box2dPolygons::turnOne(const Particles& p, size_t i, double sn, double c)
     const Vec2* n = table_->normals[size_t(p.shape[i])].data();
     const double at_x = p.pos[i].x(), at_y = p.pos[i].y();
     q.count = s.count;
+    double lo_x = at_x, lo_y = at_y, hi_x = at_x, hi_y = at_y;
     // In scalars, stored one coordinate at a time: a Vec2 built from two doubles went through the
     // stack, and each read of it back waited on two 8-byte stores (most of this function's time).
     for (int k = 0; k < s.count; ++k) {
@@ -198,7 +206,9 @@ void Box2dPolygons::turnOne(const Particles& p, size_t i, double sn, double c)
         q.v[k].x() = vx, q.v[k].y() = vy;
         q.normal[k].x() = tx, q.normal[k].y() = ty;
         q.plane[k] = tx * vx + ty * vy;
+        lo_x = std::min(lo_x, vx), lo_y = std::min(lo_y, vy), hi_x = std::max(hi_x, vx), hi_y = std::max(hi_y, vy);
     }
+    boxes_[i] = Box{lo_x, lo_y, hi_x, hi_y};
 }
 
 namespace {

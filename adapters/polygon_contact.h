@@ -7,6 +7,7 @@
 // Polygon and edge skins (m_radius) are set to 0: the overlap is the true one.
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "particles.h"
 
@@ -38,10 +39,24 @@ public:
     /// largest cost was this turning, redone for every pair: two sines and cosines and all
     /// vertices of both bodies.
     void turn(const Particles& p, size_t begin, size_t end);
+    /// Whether the axis-aligned boxes of i's and j's outlines as turned overlap: the test that
+    /// rejects, before any other, most candidate pairs of elongated polygons (their bounding
+    /// circles, which the broadphase boxes, overlap far more often than the outlines' boxes).
+    bool boxesOverlap(int i, int j) const
+    {
+        const Box& a = boxes_[size_t(i)];
+        const Box& b = boxes_[size_t(j)];
+        return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
+    }
 
 private:
+    /// An outline's bounds as it stands, m: a polygon's vertices, a disc's circle.
+    struct Box {
+        double lo_x, lo_y, hi_x, hi_y;
+    };
     void turnOne(const Particles& p, size_t i, double sin_angle, double cos_angle);
     std::unique_ptr<Table> table_;
+    std::vector<Box> boxes_;  ///< per particle, set by turn()
     double scale_;
 };
 

@@ -146,6 +146,10 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
     for (size_t u = begin; u < std::min(end, n_pair); ++u) {
         Contact& c = pairs[u];
         if (!discs && (!p_.isDisc(c.i) || !p_.isDisc(c.j))) {
+            if (!polygons_->boxesOverlap(c.i, c.j)) {
+                apart(c, u);
+                continue;
+            }
             count += size_t(emitManifoldPoints(u, rows + count, blow_up));
         } else {
             ContactPoint g;

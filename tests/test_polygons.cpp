@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "packing.h"
+#include "polygon_contact.h"
 #include "scenes.h"
 #include "wall_sensors.h"
 
@@ -255,4 +256,32 @@ TEST_CASE("rolling resistance leaves polygons alone: hexagons fall the same with
     CHECK(none.energyBalance().contacts.sliding != 0.0);  // contacts slid and parted: the books were used
     CHECK(std::memcmp(&none.energyBalance(), &epsd.energyBalance(), sizeof(EnergyBalance)) == 0);
     CHECK(none.particles().pos == epsd.particles().pos);
+}
+
+TEST_CASE("the outlines' boxes, as turned, reject a candidate pair only when the outlines' boxes are apart")
+{
+    // Squares of half-side h = 1 mm: bounding circles of radius sqrt(2) h, so these pairs have
+    // overlapping circles and are told apart by their boxes alone (a thousandth of h either side).
+    const double h = 1e-3, e = 1e-6, d = std::sqrt(2.0) * h;
+    const PolygonShape square = makeShape({Vec2(-h, -h), Vec2(h, -h), Vec2(h, h), Vec2(-h, h)});
+    const auto overlap = [&](const Vec2& at, double angle, bool disc) {
+        Particles p;
+        p.addPolygon(Vec2(0, 0), square, 3000);
+        if (disc) p.addDisc(at, h, 3000);
+        else p.addPolygon(at, square, 3000);
+        p.angle[0] = angle;
+        const Box2dPolygons polygons(p, 1e3);
+        return polygons.boxesOverlap(0, 1) && polygons.boxesOverlap(1, 0);
+    };
+    for (const bool disc : {false, true}) {
+        INFO("the second a disc: " << disc);
+        for (const Vec2& dir : {Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1), Vec2(0, -1)}) {
+            INFO("direction " << dir.transpose());
+            CHECK(overlap((2 * h - e) * dir, 0.0, disc));
+            CHECK_FALSE(overlap((2 * h + e) * dir, 0.0, disc));
+            // Turned by 45 degrees the first square's box reaches sqrt(2) h.
+            CHECK(overlap((h + d - e) * dir, M_PI / 4, disc));
+            CHECK_FALSE(overlap((h + d + e) * dir, M_PI / 4, disc));
+        }
+    }
 }
