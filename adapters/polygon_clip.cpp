@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "double2.h"
+
 namespace oh {
 namespace {
 
@@ -32,20 +34,18 @@ double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
     int first = 0;
     double top = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < a.count; ++i) {
-        bound[i] = a.n[i].dot(b.centre) - a.plane[i];
+        bound[i] = a.nx[i] * b.centre.x() + a.ny[i] * b.centre.y() - a.plane[i];
         if (bound[i] > top) top = bound[i], first = i;
     }
-    // Two running minima, even and odd vertices: half the chain of dependent min operations
-    // (a minimum is exact, so the order does not change it). The face's offset comes off once.
+    // Two vertices at a time, each lane its own running minimum (a minimum is exact, so the
+    // order does not change it); an odd last vertex fills both lanes. The offset comes off once.
     const auto separation = [&](int i) {
-        double s0 = std::numeric_limits<double>::infinity(), s1 = s0;
+        const Double2 nx = broadcast2(a.nx[i]), ny = broadcast2(a.ny[i]);
+        Double2 s = broadcast2(std::numeric_limits<double>::infinity());
         int j = 0;
-        for (; j + 1 < b.count; j += 2) {
-            s0 = std::min(s0, a.n[i].dot(b.v[j]));
-            s1 = std::min(s1, a.n[i].dot(b.v[j + 1]));
-        }
-        if (j < b.count) s0 = std::min(s0, a.n[i].dot(b.v[j]));
-        return std::min(s0, s1) - a.plane[i];
+        for (; j + 1 < b.count; j += 2) s = min2(nx * load2(b.x + j) + ny * load2(b.y + j), s);
+        if (j < b.count) s = min2(nx * broadcast2(b.x[j]) + ny * broadcast2(b.y[j]), s);
+        return std::min(s[0], s[1]) - a.plane[i];
     };
     double best = separation(first);
     face = first;
@@ -92,7 +92,7 @@ bool separates(const ConvexOutline& a, const ConvexOutline& b, int k)
 {
     if (k >= a.count) return false;
     for (int j = 0; j < b.count; ++j)
-        if (a.n[k].dot(b.v[j]) <= a.plane[k]) return false;  // this vertex is behind the face
+        if (a.nx[k] * b.x[j] + a.ny[k] * b.y[j] <= a.plane[k]) return false;  // this vertex is behind the face
     return true;
 }
 
@@ -103,13 +103,13 @@ bool clipIncident(const ConvexOutline& ref, const ConvexOutline& inc, int face, 
 {
     out.count = 0;
     const int i2 = edge + 1 < inc.count ? edge + 1 : 0;
-    Vec2 p[2] = {inc.v[edge], inc.v[i2]};
+    Vec2 p[2] = {inc.v(edge), inc.v(i2)};
     uint32_t key[2] = {featureKey(face, edge, kFace, kVertex), featureKey(face, i2, kFace, kVertex)};
     const int iv1 = face, iv2 = face + 1 < ref.count ? face + 1 : 0;
-    const Vec2 normal = ref.n[face];  // outward for counter-clockwise: (tangent.y, -tangent.x)
+    const Vec2 normal = ref.n(face);  // outward for counter-clockwise: (tangent.y, -tangent.x)
     const Vec2 tangent(-normal.y(), normal.x());
-    if (!clipToLine(p[0], key[0], p[1], key[1], -tangent, -tangent.dot(ref.v[iv1]), iv1)) return false;
-    if (!clipToLine(p[0], key[0], p[1], key[1], tangent, tangent.dot(ref.v[iv2]), iv2)) return false;
+    if (!clipToLine(p[0], key[0], p[1], key[1], -tangent, -tangent.dot(ref.v(iv1)), iv1)) return false;
+    if (!clipToLine(p[0], key[0], p[1], key[1], tangent, tangent.dot(ref.v(iv2)), iv2)) return false;
     out.normal = flip ? Vec2(-normal) : normal;
     for (int k = 0; k < 2; ++k) {
         const double sep = normal.dot(p[k]) - ref.plane[face];
@@ -150,7 +150,7 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
         const ConvexOutline& ref = f ? b : a;
         const ConvexOutline& inc = f ? a : b;
         const int face = f ? face_b : face_a;
-        const auto against = [&](int i) { return ref.n[face].dot(inc.n[i]); };
+        const auto against = [&](int i) { return ref.nx[face] * inc.nx[i] + ref.ny[face] * inc.ny[i]; };
         int i1 = 0;
         double most = against(0);
         for (int i = 1; i < inc.count; ++i) {

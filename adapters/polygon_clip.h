@@ -8,15 +8,19 @@
 
 namespace oh {
 
-/// A convex, counter-clockwise outline: v[k] (m), the unit outward normal n[k] of the edge from
-/// v[k] to v[k + 1], its offset plane[k] = n[k].v[k] (m), and the centroid (any point well inside).
+/// A convex, counter-clockwise outline, by coordinate (structure of arrays, so that two
+/// vertices or faces are read and projected at once): vertex k at (x[k], y[k]) (m), the unit
+/// outward normal (nx[k], ny[k]) of the edge from vertex k to k + 1, its offset plane[k] =
+/// n[k].v[k] (m), and the centroid (any point well inside).
 struct ConvexOutline {
     int count = 0;
-    const Vec2* v = nullptr;
-    const Vec2* n = nullptr;
+    const double *x = nullptr, *y = nullptr;
+    const double *nx = nullptr, *ny = nullptr;
     const double* plane = nullptr;
     Vec2 centre = Vec2::Zero();
     double inradius = 0; ///< m, from the centre to the nearest face (0 is allowed: a weaker bound)
+    Vec2 v(int k) const { return Vec2(x[k], y[k]); }
+    Vec2 n(int k) const { return Vec2(nx[k], ny[k]); }
 };
 
 /// The contact of a and b in their frame: normal from a to b, overlaps and the middles of the

@@ -1,11 +1,11 @@
 #include "polygon_contact.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
 #include "contact_geometry.h"
+#include "double2.h"
 #include "polygon_clip.h"
 #include "sin_cos.h"
 
@@ -16,15 +16,17 @@
 
 namespace oh {
 
-/// A polygon's pose in one step: its vertices where they stand (m), its unit face normals, and
-/// each face's offset normal[k].v[k] (m), so that a pair's separations need no per-pair moves.
-/// World coordinates in double: at 100 m from the origin a difference rounds at 1e-14 m, far
-/// below any overlap the contact law resolves.
+/// A polygon's pose in one step, by coordinate (polygon_clip.h): its vertices where they stand
+/// (m), its unit face normals, and each face's offset normal[k].v[k] (m), so that a pair's
+/// separations need no per-pair moves. World coordinates in double: at 100 m from the origin a
+/// difference rounds at 1e-14 m, far below any overlap the contact law resolves.
 struct Box2dPolygons::Pose {
     int count = 0;
-    Vec2 v[kMaxPolygonVertices];
-    Vec2 normal[kMaxPolygonVertices];
+    double x[kMaxPolygonVertices], y[kMaxPolygonVertices];
+    double nx[kMaxPolygonVertices], ny[kMaxPolygonVertices];
     double plane[kMaxPolygonVertices];
+    Vec2 v(int k) const { return Vec2(x[k], y[k]); }
+    Vec2 normal(int k) const { return Vec2(nx[k], ny[k]); }
 };
 
 namespace {
@@ -72,7 +74,7 @@ std::pair<Vec2, Vec2> faceAlong(const Outline& ref, const Vec2& n)
     }
     int best = 0;
     for (int k = 1; k < ref.count; ++k)
-        if (ref.pose->normal[k].dot(n) > ref.pose->normal[best].dot(n)) best = k;
+        if (ref.pose->normal(k).dot(n) > ref.pose->normal(best).dot(n)) best = k;
     const Vec2 a = ref.v[best], b = ref.v[(best + 1) % ref.count];
     return {a, Vec2(b.y() - a.y(), a.x() - b.x()).normalized()};  // outward for counter-clockwise
 }
@@ -143,7 +145,13 @@ ManifoldContact fromManifold(const b2Manifold& m, const b2Transform& xa, const O
 
 struct Box2dPolygons::Table {
     std::vector<b2PolygonShape> shapes;
-    std::vector<std::array<Vec2, kMaxPolygonVertices>> normals;  ///< per shape, body frame, unit
+    /// Per shape, in the body frame, by coordinate: vertices (m) and unit face normals, zero
+    /// past the count (an odd count's pair is read whole: its second is the centroid).
+    struct BodyOutline {
+        double x[kMaxPolygonVertices], y[kMaxPolygonVertices];
+        double nx[kMaxPolygonVertices], ny[kMaxPolygonVertices];
+    };
+    std::vector<BodyOutline> body;
     std::vector<double> inradius;  ///< per shape: centroid to nearest face, m
     std::vector<Pose> poses;  ///< per particle (empty without polygons); a disc's entry unused
 };
@@ -152,14 +160,14 @@ Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(st
 {
     for (const PolygonShape& shape : p.shapes) {
         table_->shapes.push_back(box2dPolygon(shape, units_per_m));
-        std::array<Vec2, kMaxPolygonVertices> n;
-        for (int k = 0; k < shape.count; ++k) {
-            const Vec2 e = shape.v[(k + 1) % shape.count] - shape.v[k];
-            n[size_t(k)] = Vec2(e.y(), -e.x()).normalized();
-        }
-        table_->normals.push_back(n);
+        Table::BodyOutline b{};
         double in = INFINITY;
-        for (int k = 0; k < shape.count; ++k) in = std::min(in, n[size_t(k)].dot(shape.v[k]));
+        for (int k = 0; k < shape.count; ++k) {
+            const Vec2 e = shape.v[(k + 1) % shape.count] - shape.v[k], n = Vec2(e.y(), -e.x()).normalized();
+            b.x[k] = shape.v[k].x(), b.y[k] = shape.v[k].y(), b.nx[k] = n.x(), b.ny[k] = n.y();
+            in = std::min(in, n.dot(shape.v[k]));
+        }
+        table_->body.push_back(b);
         table_->inradius.push_back(in);
     }
     if (!p.shapes.empty()) table_->poses.resize(p.size());
@@ -192,23 +200,24 @@ void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
 void Box2dPolygons::turnOne(const Particles& p, size_t i, double sn, double c)
 {
     Pose& q = table_->poses[i];
-    const PolygonShape& s = p.shapes[size_t(p.shape[i])];
-    const Vec2* n = table_->normals[size_t(p.shape[i])].data();
-    const double at_x = p.pos[i].x(), at_y = p.pos[i].y();
-    q.count = s.count;
-    double lo_x = at_x, lo_y = at_y, hi_x = at_x, hi_y = at_y;
-    // In scalars, stored one coordinate at a time: a Vec2 built from two doubles went through the
-    // stack, and each read of it back waited on two 8-byte stores (most of this function's time).
-    for (int k = 0; k < s.count; ++k) {
-        const double x = s.v[k].x(), y = s.v[k].y(), nx = n[k].x(), ny = n[k].y();
-        const double vx = at_x + (c * x - sn * y), vy = at_y + (sn * x + c * y);
-        const double tx = c * nx - sn * ny, ty = sn * nx + c * ny;
-        q.v[k].x() = vx, q.v[k].y() = vy;
-        q.normal[k].x() = tx, q.normal[k].y() = ty;
-        q.plane[k] = tx * vx + ty * vy;
-        lo_x = std::min(lo_x, vx), lo_y = std::min(lo_y, vy), hi_x = std::max(hi_x, vx), hi_y = std::max(hi_y, vy);
+    const Table::BodyOutline& s = table_->body[size_t(p.shape[i])];
+    const int count = p.shapes[size_t(p.shape[i])].count;
+    const Double2 cos2 = broadcast2(c), sin2 = broadcast2(sn);
+    const Double2 at_x = broadcast2(p.pos[i].x()), at_y = broadcast2(p.pos[i].y());
+    Double2 lo_x = at_x, lo_y = at_y, hi_x = at_x, hi_y = at_y;
+    q.count = count;
+    // Two vertices at a time. An odd count's last pair reads the zero past it: the centroid,
+    // inside the box, and never read from the pose.
+    for (int k = 0; k < count; k += 2) {
+        const Double2 x = load2(s.x + k), y = load2(s.y + k), nx = load2(s.nx + k), ny = load2(s.ny + k);
+        const Double2 vx = at_x + (cos2 * x - sin2 * y), vy = at_y + (sin2 * x + cos2 * y);
+        const Double2 tx = cos2 * nx - sin2 * ny, ty = sin2 * nx + cos2 * ny;
+        store2(q.x + k, vx), store2(q.y + k, vy);
+        store2(q.nx + k, tx), store2(q.ny + k, ty);
+        store2(q.plane + k, tx * vx + ty * vy);
+        lo_x = min2(lo_x, vx), lo_y = min2(lo_y, vy), hi_x = max2(hi_x, vx), hi_y = max2(hi_y, vy);
     }
-    boxes_[i] = Box{lo_x, lo_y, hi_x, hi_y};
+    boxes_[i] = Box{std::min(lo_x[0], lo_x[1]), std::min(lo_y[0], lo_y[1]), std::max(hi_x[0], hi_x[1]), std::max(hi_y[0], hi_y[1])};
 }
 
 namespace {
@@ -225,7 +234,7 @@ Outline outlineOf(const Particles& p, int i, const Vec2& origin, const Box2dPoly
     o.pose = &t.poses[size_t(i)];
     o.inradius = t.inradius[size_t(p.shape[i])];
     o.count = o.pose->count;
-    for (int k = 0; k < o.count; ++k) o.v[k] = o.pose->v[k] - origin;
+    for (int k = 0; k < o.count; ++k) o.v[k] = o.pose->v(k) - origin;
     return o;
 }
 
@@ -251,8 +260,8 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPo
         const Pose& pa = t.poses[size_t(i)];
         const Pose& pb = t.poses[size_t(j)];
         // Box2D's tolerance for the reference face, in metres.
-        return collidePolygons({pa.count, pa.v, pa.normal, pa.plane, p.pos[i], t.inradius[size_t(p.shape[i])]},
-                               {pb.count, pb.v, pb.normal, pb.plane, p.pos[j], t.inradius[size_t(p.shape[j])]},
+        return collidePolygons({pa.count, pa.x, pa.y, pa.nx, pa.ny, pa.plane, p.pos[i], t.inradius[size_t(p.shape[i])]},
+                               {pb.count, pb.x, pb.y, pb.nx, pb.ny, pb.plane, p.pos[j], t.inradius[size_t(p.shape[j])]},
                                0.1 * b2_linearSlop / s, axis);
     }
     const b2Transform xa = transformOf(p, i, Vec2::Zero(), s);

@@ -17,16 +17,25 @@ namespace {
 
 constexpr double kSide = 0.01;  // m
 
-/// Each face's offset n[k].v[k], as the poses hold it.
-void offsets(int count, const Vec2* v, const Vec2* n, double* d)
-{
-    for (int k = 0; k < count; ++k) d[k] = n[k].dot(v[k]);
-}
+/// An outline's coordinates as the poses hold them (by coordinate), with each face's offset
+/// n[k].v[k].
+struct Coordinates {
+    int count = 0;
+    double x[8], y[8], nx[8], ny[8], plane[8];
+    Coordinates(int count_, const Vec2* v, const Vec2* n) : count(count_)
+    {
+        for (int k = 0; k < count; ++k) {
+            x[k] = v[k].x(), y[k] = v[k].y(), nx[k] = n[k].x(), ny[k] = n[k].y();
+            plane[k] = n[k].dot(v[k]);
+        }
+    }
+    ConvexOutline outline(const Vec2& centre, double inradius = 0) const { return {count, x, y, nx, ny, plane, centre, inradius}; }
+};
 
 /// A square of side kSide centred at `centre`, turned by `angle`: vertices and face normals.
 struct Square {
     Vec2 v[4], n[4], c;
-    double d[4];
+    Coordinates soa{0, nullptr, nullptr};
     Square(const Vec2& centre, double angle) : c(centre)
     {
         const double h = 0.5 * kSide, c = std::cos(angle), s = std::sin(angle);
@@ -36,9 +45,9 @@ struct Square {
             const Vec2 e = v[(k + 1) % 4] - v[k];
             n[k] = Vec2(e.y(), -e.x()).normalized();
         }
-        offsets(4, v, n, d);
+        soa = Coordinates(4, v, n);
     }
-    ConvexOutline outline() const { return {4, v, n, d, c}; }
+    ConvexOutline outline() const { return soa.outline(c); }
 };
 
 constexpr double kTol = 1e-6;  // m: the reference face's hysteresis, much below the overlaps here
@@ -131,7 +140,8 @@ namespace {
 /// poor guide to the best face, which is where a wrong bound would show).
 struct Rect {
     Vec2 v[4], n[4], c;
-    double d[4], inradius;
+    double inradius;
+    Coordinates soa{0, nullptr, nullptr};
     Rect(const Vec2& centre, double w, double h, double angle) : c(centre), inradius(0.5 * std::min(w, h))
     {
         const double co = std::cos(angle), s = std::sin(angle);
@@ -141,9 +151,9 @@ struct Rect {
             const Vec2 e = v[(k + 1) % 4] - v[k];
             n[k] = Vec2(e.y(), -e.x()).normalized();
         }
-        offsets(4, v, n, d);
+        soa = Coordinates(4, v, n);
     }
-    ConvexOutline outline(bool bound) const { return {4, v, n, d, c, bound ? inradius : 0.0}; }
+    ConvexOutline outline(bool bound) const { return soa.outline(c, bound ? inradius : 0.0); }
 };
 
 bool sameManifold(const ManifoldContact& a, const ManifoldContact& b)
@@ -200,9 +210,8 @@ TEST_CASE("collidePolygons: a short edge beside the face, nearly collinear with 
         const Vec2 e = v[(k + 1) % 5] - v[k];
         n[k] = Vec2(e.y(), -e.x()).normalized();
     }
-    double d5[5];
-    offsets(5, v, n, d5);
-    const ConvexOutline b{5, v, n, d5, Vec2(2e-3, 8e-3)};
+    const Coordinates b5(5, v, n);
+    const ConvexOutline b = b5.outline(Vec2(2e-3, 8e-3));
     const ManifoldContact m = collidePolygons(a.outline(), b, kTol);  // delta < kTol: a's face is the reference
     REQUIRE(m.count == 2);
     CHECK((m.normal - Vec2(0, 1)).norm() < 1e-15);
