@@ -271,7 +271,8 @@ TEST_CASE("the outlines' boxes, as turned, reject a candidate pair only when the
         else p.addPolygon(at, square, 3000);
         p.angle[0] = angle;
         const Box2dPolygons polygons(p, 1e3);
-        return polygons.boxesOverlap(0, 1) && polygons.boxesOverlap(1, 0);
+        CHECK(polygons.boxesOverlap(0, 1) == polygons.boxesOverlap(1, 0));  // each order on its own
+        return polygons.boxesOverlap(0, 1);
     };
     for (const bool disc : {false, true}) {
         INFO("the second a disc: " << disc);
