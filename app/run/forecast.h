@@ -23,9 +23,10 @@ constexpr double kTypicalDischargedFraction = 0.6;
 /// (README "Run-time forecast against the run"): from 2 for both at b4a0233 (0.73 over the 19 disc
 /// scenarios, 2.93 over the 3 polygon ones) to 1.5 and 6; then at 1f81611, after the disc path
 /// got faster than the polygon one, 1.19 and 1.21 (quiet 2-core machine) to 1.8 and 7.3; then
-/// at 27a61f8, after the polygon pairs got 1.3 times faster, polygons alone by 0.54 to 3.9.
+/// at 27a61f8, after the polygon pairs got 1.3 times faster, polygons alone by 0.54 to 3.9; then
+/// at 3acfb97, after the outlines' boxes sped the packed beds more than the lattice, by 1.28 to 5.0.
 constexpr double kPackedCostFactorDiscs = 1.8;
-constexpr double kPackedCostFactorPolygons = 3.9;
+constexpr double kPackedCostFactorPolygons = 5.0;
 /// The factor of a scenario's particles: by the share of polygons among them.
 double packedCostFactor(const ShapeDef& shapes);
 
