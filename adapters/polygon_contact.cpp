@@ -170,7 +170,8 @@ Box2dPolygons::Box2dPolygons(const Particles& p, double units_per_m) : table_(st
         table_->body.push_back(b);
         table_->inradius.push_back(in);
     }
-    if (!p.shapes.empty()) table_->poses.resize(p.size());
+    if (p.shapes.empty()) return;  // discs only: no poses and no boxes (32 bytes a particle)
+    table_->poses.resize(p.size());
     boxes_.resize(p.size());
     turn(p, 0, p.size());
 }
