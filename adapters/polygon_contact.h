@@ -56,7 +56,7 @@ private:
     };
     void turnOne(const Particles& p, size_t i, double sin_angle, double cos_angle);
     std::unique_ptr<Table> table_;
-    std::vector<Box> boxes_;  ///< per particle, set by turn()
+    std::vector<Box> boxes_;  ///< per particle, set by turn(); empty in a world of discs only
     double scale_;
 };
 
