@@ -27,6 +27,8 @@ struct Box2dPolygons::Pose {
     double plane[kMaxPolygonVertices];
     Vec2 v(int k) const { return Vec2(x[k], y[k]); }
     Vec2 normal(int k) const { return Vec2(nx[k], ny[k]); }
+    /// As collidePolygons reads it: no copies of the arrays.
+    ConvexOutline outline(const Vec2& centroid, double inradius) const { return {count, x, y, nx, ny, plane, centroid, inradius}; }
 };
 
 namespace {
@@ -261,8 +263,7 @@ ManifoldContact particleManifold(const Particles& p, int i, int j, const Box2dPo
         const Pose& pa = t.poses[size_t(i)];
         const Pose& pb = t.poses[size_t(j)];
         // Box2D's tolerance for the reference face, in metres.
-        return collidePolygons({pa.count, pa.x, pa.y, pa.nx, pa.ny, pa.plane, p.pos[i], t.inradius[size_t(p.shape[i])]},
-                               {pb.count, pb.x, pb.y, pb.nx, pb.ny, pb.plane, p.pos[j], t.inradius[size_t(p.shape[j])]},
+        return collidePolygons(pa.outline(p.pos[i], t.inradius[size_t(p.shape[i])]), pb.outline(p.pos[j], t.inradius[size_t(p.shape[j])]),
                                0.1 * b2_linearSlop / s, axis);
     }
     const b2Transform xa = transformOf(p, i, Vec2::Zero(), s);

@@ -21,7 +21,8 @@ constexpr double kSide = 0.01;  // m
 /// n[k].v[k].
 struct Coordinates {
     int count = 0;
-    double x[8], y[8], nx[8], ny[8], plane[8];
+    double x[kMaxPolygonVertices], y[kMaxPolygonVertices], nx[kMaxPolygonVertices], ny[kMaxPolygonVertices];
+    double plane[kMaxPolygonVertices];
     Coordinates(int count_, const Vec2* v, const Vec2* n) : count(count_)
     {
         for (int k = 0; k < count; ++k) {
