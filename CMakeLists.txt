@@ -20,6 +20,18 @@ find_package(OpenMP REQUIRED)
 # Same scenario + same seed -> same numbers: no fused multiply-add reordering between builds.
 # -fno-math-errno: sqrt inlines without its errno branch (its value is IEEE's either way).
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
+# Link-time optimisation in optimised builds without instrumentation: the contact stage's
+# functions sit in several files (polygon pairs: world_contacts, polygon_contact, polygon_clip),
+# and inlined across them the polygon beds ran 3 to 6 % faster (README "Speed"), bit for bit the same.
+if(NOT OREHOLD_SANITIZE AND NOT OREHOLD_FUZZ AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT orehold_ipo OUTPUT orehold_ipo_why LANGUAGES CXX)
+  if(orehold_ipo)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  else()
+    message(STATUS "No link-time optimisation: ${orehold_ipo_why}")
+  endif()
+endif()
 if(OREHOLD_SANITIZE)
   # Any report ends the process, so that the test that triggered it fails.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -125,6 +137,9 @@ target_include_directories(orehold_app PUBLIC app)
 # The build's identity (app/build/build_info.h): the commit at every build, the rest at configure time.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 get_directory_property(orehold_options COMPILE_OPTIONS)
+if(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  list(APPEND orehold_options -flto)  # what CMake adds for it with GCC
+endif()
 string(JOIN " " orehold_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${orehold_options})
 target_compile_definitions(orehold_app PRIVATE
   OREHOLD_RELEASE="${PROJECT_VERSION}"
