@@ -138,7 +138,7 @@ target_include_directories(orehold_app PUBLIC app)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
 get_directory_property(orehold_options COMPILE_OPTIONS)
 if(CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-  list(APPEND orehold_options -flto)  # what CMake adds for it with GCC
+  list(APPEND orehold_options ${CMAKE_CXX_COMPILE_OPTIONS_IPO})  # what CMake adds for it
 endif()
 string(JOIN " " orehold_flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${orehold_options})
 target_compile_definitions(orehold_app PRIVATE
