@@ -41,6 +41,26 @@ inline void parallelSlices(int slices, bool parallel, Body&& body)
     for (size_t s = size_t(omp_get_thread_num()); s < size_t(slices); s += size_t(omp_get_num_threads())) body(s);
 }
 
+/// first(s) for every slice s in [0, slices), then, once all are done, second(s) for each: as
+/// parallelSlices, in one region with a barrier between (a second region costs a team start and
+/// an end barrier more).
+template <class First, class Second>
+inline void parallelSlicesThen(int slices, bool parallel, First&& first, Second&& second)
+{
+    if (!parallel) {
+        for (size_t s = 0; s < size_t(slices); ++s) first(s);
+        for (size_t s = 0; s < size_t(slices); ++s) second(s);
+        return;
+    }
+#pragma omp parallel num_threads(slices)
+    {
+        const size_t team = size_t(omp_get_num_threads());
+        for (size_t s = size_t(omp_get_thread_num()); s < size_t(slices); s += team) first(s);
+#pragma omp barrier
+        for (size_t s = size_t(omp_get_thread_num()); s < size_t(slices); s += team) second(s);
+    }
+}
+
 /// As parallelFor, for a body that returns true where it finds something wrong: the smallest
 /// such i, or n when there is none (the same with any number of threads).
 template <class Body>

@@ -216,8 +216,9 @@ private:
     RollingContactParams rollingParams(const Contact& c, int i, int j, double f_n) const;
     /// Each slice's contacts (ContactSlices) in blocks: emitted, evaluated and summed.
     void contactSlice(size_t slice);
-    /// The seam particles' force and torque: gravity plus their contacts' results, in pair-list order.
-    void sumSeams();
+    /// The seam particles' force and torque: gravity plus their contacts' results, in pair-list
+    /// order; share `share` of `shares` equal runs of them.
+    void sumSeams(size_t share, size_t shares);
     void buildSlices();
     /// Whether particle p is a seam particle (ContactSlices::seam_bits).
     bool isSeam(size_t p) const { return isSeam(slices_.seam_bits.data(), p); }

@@ -69,8 +69,8 @@ void World::contactForces()
 {
     if (slices_dirty_) buildSlices();
     const size_t slices = slices_.pair_begin.size() - 1;
-    // Zeroed: a seam contact whose bodies parted adds nothing to the seam sums.
-    results_.assign(slices_.seam_contacts.size(), ContactResult{});
+    // Zeroed by the slices (contactSlice).
+    results_.resize(slices_.seam_contacts.size());
     if (!p_.shapes.empty()) {
         // Each polygon turned once here rather than once per pair in the manifolds, in chunks
         // (each chunk's sines and cosines side by side).
@@ -86,11 +86,16 @@ void World::contactForces()
         contact_energy_.resize(contacts_.particle.size() + contacts_.wall.size());
         block_energy_.resize(slices);
     }
-    parallelSlices(int(slices), parallel(), [&](size_t s) { contactSlice(s); });
+    // The seam sums wait for every slice's results, in the same region.
+    const auto hit = [&] { return std::any_of(blow_ups_.begin(), blow_ups_.end(), [](const BlowUp& e) { return e.hit; }); };
+    parallelSlicesThen(
+        int(slices), parallel(), [&](size_t s) { contactSlice(s); },
+        [&](size_t s) {
+            if (!hit()) sumSeams(s, slices);
+        });
     // The first in pair-list order is named: the slices' pairs, then the slices' wall contacts.
     for (const BlowUp& e : blow_ups_)
         if (e.hit) overlapBlowUp(e.particle, e.overlap, e.radius, e.other, e.wall);
-    if (!slices_.seam_particles.empty()) sumSeams();
 }
 
 void World::contactSlice(size_t slice)
@@ -111,7 +116,14 @@ void World::contactSlice(size_t slice)
     const auto run = [&](size_t begin, size_t end, BlowUp& blow_up) {
         // The rows come in pair-list order, and so meet the seam contacts in theirs.
         const std::vector<uint32_t>& seam_contacts = slices_.seam_contacts;
-        size_t seam_next = size_t(std::lower_bound(seam_contacts.begin(), seam_contacts.end(), uint32_t(begin)) - seam_contacts.begin());
+        const auto rank = [&](size_t u) {
+            return std::lower_bound(seam_contacts.begin(), seam_contacts.end(), uint32_t(u)) - seam_contacts.begin();
+        };
+        size_t seam_next = size_t(rank(begin));
+        // Zeroed, as a seam contact whose bodies parted adds nothing to the seam sums: here, by the
+        // thread that writes them. Zeroed all at once before the slices, on one thread, they cost
+        // 3 % of a two-thread step at 30k discs, the lines coming over from the other core's cache.
+        std::fill(results_.begin() + rank(begin), results_.begin() + rank(end), ContactResult{});
         for (size_t b = begin; b < end; b += kBlock) {
             const size_t count = emitContactPoints(b, std::min(end, b + kBlock), points.data(), blow_up);
             if (blow_up.hit) return;
@@ -440,15 +452,16 @@ void World::buildSlices()
     for (int32_t& e : cs.seam_entries) e = int32_t(2 * seamRank(size_t(e >> 1)) + size_t(e & 1));
 }
 
-void World::sumSeams()
+void World::sumSeams(size_t share, size_t shares)
 {
     const ContactSlices& cs = slices_;
-    parallelFor(int64_t(cs.seam_particles.size()), threads_, parallel(), [&](int64_t k) {
-        const size_t p = size_t(cs.seam_particles[size_t(k)]);
+    const size_t n = cs.seam_particles.size();
+    for (size_t k = n * share / shares; k < n * (share + 1) / shares; ++k) {
+        const size_t p = size_t(cs.seam_particles[k]);
         Vec2 f = p_.mass[p] * gravity_;
         double torque = 0.0;
         int count = 0;
-        for (int32_t e = cs.seam_start[size_t(k)]; e < cs.seam_start[size_t(k) + 1]; ++e) {
+        for (int32_t e = cs.seam_start[k]; e < cs.seam_start[k + 1]; ++e) {
             const int32_t entry = cs.seam_entries[size_t(e)];
             const ContactResult& r = results_[size_t(entry >> 1)];
             if (entry & 1) f += r.force, torque += r.torque_second;
@@ -458,7 +471,7 @@ void World::sumSeams()
         p_.force[p] = f;
         p_.torque[p] = torque;
         p_.contact_count[p] = uint16_t(count);
-    });
+    }
 }
 
 } // namespace oh
