@@ -25,22 +25,21 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
-# Shortened so that the whole table takes minutes on a loaded 2-core machine; the phases stay.
+# Shortened, so that the whole table takes minutes on a loaded 2-core machine, only the scenarios
+# whose run as shipped check forecasts at over a minute (at b822bff on this machine: tilted_box 73 s,
+# static_polygons 69 s, repose_polygons 78 s, irregular_polygons 155 s, the tilting boxes 180 and
+# 190 s); the phases stay. The others run as shipped.
 TILT_1S = 'procedure.events=[{type="tilt", angle="10 deg", duration="1 s", method="walls"}]'
 SHIFT_1S = ('procedure.events=[{type="remove_wall", wall="left_fill"}, {type="remove_wall", wall="right_fill"}, '
             '{type="tilt", angle="5 deg", at="0.5 s", duration="1 s", method="gravity"}]')
 REPOSE_400 = ["particles.count=400", 'procedure.settle_max="2 s"']
 SHORTEN = {
-    "capesize_section": ['particles.fill_height="4 m"'],  # settle_max as shipped: a shorter one ends every settle
-    "static_box": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilted_box": ["particles.count=700", 'procedure.settle_max="2 s"', TILT_1S],
-    "repose": REPOSE_400,
     "repose_polygons": REPOSE_400,
     "irregular_polygons": REPOSE_400,
     "static_polygons": ["particles.count=700", 'procedure.settle_max="2 s"'],
     "tilting_box": ['procedure.settle_max="1 s"', SHIFT_1S],
     "tilting_box_low_friction": ['procedure.settle_max="1 s"', SHIFT_1S],
-    "static_tilt": [TILT_1S.replace("walls", "gravity")],
 }
 
 
