@@ -123,7 +123,7 @@ void World::contactSlice(size_t slice)
         // Zeroed, as a seam contact whose bodies parted adds nothing to the seam sums: here, by the
         // thread that writes them. Zeroed all at once before the slices, on one thread, they cost
         // 3 % of a two-thread step at 30k discs, the lines coming over from the other core's cache.
-        std::fill(results_.begin() + rank(begin), results_.begin() + rank(end), ContactResult{});
+        std::fill(results_.begin() + seam_next, results_.begin() + rank(end), ContactResult{});
         for (size_t b = begin; b < end; b += kBlock) {
             const size_t count = emitContactPoints(b, std::min(end, b + kBlock), points.data(), blow_up);
             if (blow_up.hit) return;
