@@ -54,8 +54,9 @@ Box2dBroadphase::~Box2dBroadphase() = default;
 Box2dBroadphase::Box2dBroadphase(Box2dBroadphase&&) noexcept = default;
 Box2dBroadphase& Box2dBroadphase::operator=(Box2dBroadphase&&) noexcept = default;
 
-void Box2dBroadphase::clear()
+void Box2dBroadphase::clear(bool outlines)
 {
+    outlines_ = outlines;
     tree_ = std::make_unique<Tree>();
     body_.clear();
     stay_.clear();
@@ -74,20 +75,30 @@ void Box2dBroadphase::keepStayBox(int proxy, const Vec2& lo, const Vec2& hi)
     const double size = std::max({std::abs(t.lowerBound.x), std::abs(t.lowerBound.y), std::abs(t.upperBound.x),
                                   std::abs(t.upperBound.y)});
     const double eps = std::ldexp(size + r5, -20);
-    const Vec2 centre = 0.5 * (lo + hi);
-    StayBox& box = stay_[size_t(body_[size_t(proxy)])];
-    for (int axis = 0; axis < 2; ++axis) {
-        const double inner_lo = double(a.lowerBound(axis)) - double(t.lowerBound(axis));
-        const double inner_hi = double(t.upperBound(axis)) - double(a.upperBound(axis));
-        const double low = centre(axis) + (std::max(-inner_lo, inner_hi - r5) + eps) / scale_;
-        const double high = centre(axis) + (std::min(r5 - inner_lo, inner_hi) - eps) / scale_;
-        // Kept in float, rounded inwards. An empty range (low > high) sends the body to Box2D's
-        // test at every step.
+    // Kept in float, rounded inwards. An empty range (low > high) sends the body to Box2D's test
+    // at every step.
+    const auto keep = [](StayBox& box, int axis, double low, double high) {
         float& f_low = box.bound[axis];
         float& f_high = box.bound[2 + axis];
         f_low = static_cast<float>(low), f_high = static_cast<float>(high);
         if (double(f_low) < low) f_low = std::nextafter(f_low, INFINITY);
         if (double(f_high) > high) f_high = std::nextafter(f_high, -INFINITY);
+    };
+    const size_t body = size_t(body_[size_t(proxy)]);
+    for (int axis = 0; axis < 2; ++axis) {
+        const double t_lo = double(t.lowerBound(axis)), t_hi = double(t.upperBound(axis));
+        if (outlines_) {
+            // An outline's box changes its size as it turns: its corners are kept apart, the low
+            // one from T's low corner to 5R above it, the high one from 5R below T's to T's.
+            keep(stay_[2 * body], axis, (t_lo + eps) / scale_, (t_lo + r5 - eps) / scale_);
+            keep(stay_[2 * body + 1], axis, (t_hi - r5 + eps) / scale_, (t_hi - eps) / scale_);
+            continue;
+        }
+        const double centre = 0.5 * (lo(axis) + hi(axis));
+        const double inner_lo = double(a.lowerBound(axis)) - t_lo;
+        const double inner_hi = t_hi - double(a.upperBound(axis));
+        keep(stay_[body], axis, centre + (std::max(-inner_lo, inner_hi - r5) + eps) / scale_,
+             centre + (std::min(r5 - inner_lo, inner_hi) - eps) / scale_);
     }
 }
 
@@ -97,7 +108,8 @@ int Box2dBroadphase::add(BodyRef body, const Vec2& lo, const Vec2& hi)
     if (size_t(proxy) >= body_.size()) body_.resize(size_t(proxy) + 1);
     body_[size_t(proxy)] = body;
     if (isWall(body)) return proxy;
-    if (size_t(body) >= stay_.size()) stay_.resize(size_t(body) + 1);
+    const size_t stride = outlines_ ? 2 : 1;
+    if (stride * size_t(body) >= stay_.size()) stay_.resize(stride * (size_t(body) + 1));
     keepStayBox(proxy, lo, hi);
     return proxy;
 }
@@ -138,6 +150,27 @@ bool Box2dBroadphase::leavingCircles(size_t begin, size_t end, const int* proxy,
     return any;
 }
 
+bool Box2dBroadphase::leavingBoxes(size_t begin, size_t end, const int* proxy, const BodyBox* box, const Vec2* vel,
+                                   double dt, uint8_t* moved) const
+{
+    const StayBox* const stay = stay_.data();
+    const double scale = scale_;
+    const auto in = [](const float* b, double x, double y) { return x >= double(b[0]) && y >= double(b[1]) && x <= double(b[2]) && y <= double(b[3]); };
+    bool any = false;
+    for (size_t i = begin; i < end; ++i) {
+        // Both corners in their stay boxes: the box cannot have left (keepStayBox).
+        const BodyBox& b = box[i];
+        if (in(stay[2 * i].bound, b.lo_x, b.lo_y) && in(stay[2 * i + 1].bound, b.hi_x, b.hi_y)) {
+            moved[i] = 0;
+            continue;
+        }
+        const bool left = leavesFat(tree_->GetFatAABB(proxy[i]), scale, b.lo(), b.hi(), dt * vel[i]);
+        moved[i] = left;
+        any |= left;
+    }
+    return any;
+}
+
 void Box2dBroadphase::queryOverlaps(int proxy, OverlapFn fn, void* context) const
 {
     struct Query {
@@ -159,8 +192,10 @@ void Box2dBroadphase::remove(int proxy) { tree_->DestroyProxy(proxy); }
 void Box2dBroadphase::renumberParticles(const std::vector<int>& proxy)
 {
     const std::vector<StayBox> old = stay_;
+    const size_t stride = outlines_ ? 2 : 1;
     for (size_t k = 0; k < proxy.size(); ++k) {
-        stay_[k] = old[size_t(body_[size_t(proxy[k])])];
+        const size_t from = size_t(body_[size_t(proxy[k])]);
+        std::copy_n(old.begin() + ptrdiff_t(stride * from), stride, stay_.begin() + ptrdiff_t(stride * k));
         body_[size_t(proxy[k])] = BodyRef(k);
     }
 }

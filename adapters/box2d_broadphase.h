@@ -24,6 +24,13 @@ namespace oh {
 /// The version of the Box2D package built against ("2.4.1").
 std::string box2dVersion();
 
+/// An axis-aligned box, m.
+struct BodyBox {
+    double lo_x, lo_y, hi_x, hi_y;
+    Vec2 lo() const { return Vec2(lo_x, lo_y); }
+    Vec2 hi() const { return Vec2(hi_x, hi_y); }
+};
+
 /// A body in the tree: a particle index (>= 0) or a wall, stored as -(wall index + 1).
 using BodyRef = int32_t;
 inline BodyRef wallRef(int wall) { return -(wall + 1); }
@@ -46,17 +53,23 @@ public:
     /// so that every body can be tested on all threads and only those that left are moved.
     bool leaves(int proxy, const Vec2& lo, const Vec2& hi, const Vec2& displacement) const;
     /// leaves() for the particles [begin, end) of arrays indexed by particle (particle i is
-    /// body i), each boxed by its circle (centre pos[i], radius[i]; a polygon's bounding circle)
+    /// body i), each boxed by its circle (centre pos[i], radius[i]), in a world of discs,
     /// and moving dt vel[i]: moved[i] = 1 when it would be reinserted. One call per range, so
     /// that the test inlines into the loop. Returns whether any would.
     bool leavingCircles(size_t begin, size_t end, const int* proxy, const Vec2* pos, const double* radius,
                       const Vec2* vel, double dt, uint8_t* moved) const;
+    /// leavingCircles for a world with polygons (clear(true)), each particle by its own box
+    /// (box[i]: a polygon's outline as it stands, a disc's circle), which changes its size as
+    /// the outline turns.
+    bool leavingBoxes(size_t begin, size_t end, const int* proxy, const BodyBox* box, const Vec2* vel, double dt,
+                      uint8_t* moved) const;
     void remove(int proxy);
     /// The particles were renumbered: particle k is now the body of proxy[k] (it was that proxy's
     /// body before). The tree is unchanged; the stay boxes go with their bodies.
     void renumberParticles(const std::vector<int>& proxy);
-    /// Empties the tree.
-    void clear();
+    /// Empties the tree. outlines: the particles will be boxed by their own boxes and tested by
+    /// leavingBoxes, not by their circles and leavingCircles.
+    void clear(bool outlines = false);
 
     /// Do the fat AABBs of two proxies overlap?
     bool fatOverlap(int proxy_a, int proxy_b) const;
@@ -76,7 +89,8 @@ private:
     void queryOverlaps(int proxy, OverlapFn fn, void* context) const;
 
     /// Where a particle's centre may go, in metres, while the tree's fat box certainly keeps it
-    /// (the tight box inside, the fat box not 4 margins too big), set at each insertion: x low,
+    /// (the tight box inside, the fat box not 4 margins too big), set at each insertion; with
+    /// outlines, two per particle, where each corner of its box may go: x low,
     /// y low, x high, y high, rounded inwards to float (16 bytes, not 32). leavingCircles reads
     /// these in particle order, and Box2D's own test (a 48-byte tree node) only for a centre
     /// outside them. Kept per particle, not per proxy: proxy ids run to twice the bodies (the
@@ -90,7 +104,8 @@ private:
     double scale_;
     std::unique_ptr<Tree> tree_;
     std::vector<BodyRef> body_;  ///< per proxy id (Box2D's user data cannot be changed)
-    std::vector<StayBox> stay_;  ///< per particle (kept in add and move; walls have none)
+    std::vector<StayBox> stay_;  ///< per particle, two with outlines (kept in add and move; walls have none)
+    bool outlines_ = false;  ///< particles boxed by their outlines (clear)
 };
 
 } // namespace oh

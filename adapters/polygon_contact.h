@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "box2d_broadphase.h"
 #include "particles.h"
 
 namespace oh {
@@ -33,15 +34,15 @@ public:
     struct Pose;
     const Table& table() const { return *table_; }
     double unitsPerMetre() const { return scale_; }
-    /// Sets the poses of polygons begin to end from their positions and angles (discs: nothing).
-    /// Call it for every particle after they move and before the manifolds; each call writes only
-    /// its own entries, so calls on disjoint ranges may run on several threads. The profile's
-    /// largest cost was this turning, redone for every pair: two sines and cosines and all
-    /// vertices of both bodies.
+    /// Sets the poses of polygons begin to end from their positions and angles, and every
+    /// particle's box (boxes()). Call it for every particle after they move and before the
+    /// broadphase's test and the manifolds; each call writes only its own entries, so calls on
+    /// disjoint ranges may run on several threads. The profile's largest cost was this turning,
+    /// redone for every pair: two sines and cosines and all vertices of both bodies.
     void turn(const Particles& p, size_t begin, size_t end);
     /// Whether the axis-aligned boxes of i's and j's outlines as turned overlap: the test that
-    /// rejects, before any other, most candidate pairs of elongated polygons (their bounding
-    /// circles, which the broadphase boxes, overlap far more often than the outlines' boxes).
+    /// rejects, before any other, the candidate pairs whose outlines' boxes lie apart within the
+    /// tree's margin.
     bool boxesOverlap(int i, int j) const
     {
         const Box& a = boxes_[size_t(i)];
@@ -49,11 +50,12 @@ public:
         return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
     }
 
+    /// Per particle, the bounds of its outline as it stands (turn()), m: a polygon's vertices, a
+    /// disc's circle. Empty in a world of discs only.
+    const std::vector<BodyBox>& boxes() const { return boxes_; }
+
 private:
-    /// An outline's bounds as it stands, m: a polygon's vertices, a disc's circle.
-    struct Box {
-        double lo_x, lo_y, hi_x, hi_y;
-    };
+    using Box = BodyBox;
     void turnOne(const Particles& p, size_t i, double sin_angle, double cos_angle);
     std::unique_ptr<Table> table_;
     std::vector<Box> boxes_;  ///< per particle, set by turn(); empty in a world of discs only

@@ -109,12 +109,13 @@ void World::rebuildPairs(const std::vector<Contact>& particle_history, const std
     slices_dirty_ = true;
     polygons_ = std::make_unique<Box2dPolygons>(p_, broadphase_.unitsPerMetre());
     polygons_now_ = size_t(std::count_if(p_.shape.begin(), p_.shape.end(), [](int32_t s) { return s >= 0; }));
-    broadphase_.clear();
+    broadphase_.clear(!p_.shapes.empty());
     particle_proxy_.resize(p_.size());
     particle_moved_.assign(p_.size(), 1);
     for (size_t i = 0; i < p_.size(); ++i) {
-        const Vec2 r(p_.radius[i], p_.radius[i]);
-        particle_proxy_[i] = broadphase_.add(BodyRef(i), p_.pos[i] - r, p_.pos[i] + r);
+        Vec2 lo, hi;
+        treeBox(i, lo, hi);
+        particle_proxy_[i] = broadphase_.add(BodyRef(i), lo, hi);
     }
     for (size_t w = 0; w < walls_.size(); ++w) {
         wall_proxy_[w] = -1;
@@ -281,9 +282,12 @@ void World::kickDrift(bool drift)
 {
     // The fat-box test of findPairs comes with the drift, chunk by chunk, in the same parallel
     // region: it reads only the particles' boxes, which moveWalls (between the two) leaves alone.
+    // With polygons each chunk is turned first (its poses and outlines' boxes), once per step for
+    // the manifolds and the test alike.
     const size_t n = p_.size();
     const int slices = parallel() ? threads_ : 1;
     leaving_.assign(size_t(slices), 0);
+    const bool polygons = !p_.shapes.empty();
     parallelSlices(slices, parallel(), [&](size_t s) {
         const size_t end = n * (s + 1) / size_t(slices);
         bool left = false;
@@ -292,8 +296,14 @@ void World::kickDrift(bool drift)
             if (drift)
                 kickDriftRange(b, e, 0.5 * dt_, dt_, p_.vel.data(), p_.pos.data(), p_.omega.data(), p_.angle.data(),
                                p_.force.data(), p_.mass.data(), p_.torque.data(), p_.inertia.data());
-            left |= broadphase_.leavingCircles(b, e, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
-                                               p_.vel.data(), dt_, particle_moved_.data());
+            if (polygons) {
+                polygons_->turn(p_, b, e);
+                left |= broadphase_.leavingBoxes(b, e, particle_proxy_.data(), polygons_->boxes().data(), p_.vel.data(), dt_,
+                                                 particle_moved_.data());
+            } else {
+                left |= broadphase_.leavingCircles(b, e, particle_proxy_.data(), p_.pos.data(), p_.radius.data(),
+                                                   p_.vel.data(), dt_, particle_moved_.data());
+            }
         }
         leaving_[s] = left;
     });
@@ -321,6 +331,16 @@ void World::moveWalls()
     }
 }
 
+void World::treeBox(size_t i, Vec2& lo, Vec2& hi) const
+{
+    if (!p_.shapes.empty()) {
+        lo = polygons_->boxes()[i].lo(), hi = polygons_->boxes()[i].hi();
+        return;
+    }
+    const Vec2 r(p_.radius[i], p_.radius[i]);
+    lo = p_.pos[i] - r, hi = p_.pos[i] + r;
+}
+
 void World::findPairs()
 {
     bool any = false;
@@ -330,8 +350,9 @@ void World::findPairs()
     if (std::find(leaving_.begin(), leaving_.end(), 1) != leaving_.end())
         for (size_t i = 0; i < p_.size(); ++i) {
             if (!particle_moved_[i]) continue;
-            const Vec2 r(p_.radius[i], p_.radius[i]);
-            particle_moved_[i] = broadphase_.move(particle_proxy_[i], p_.pos[i] - r, p_.pos[i] + r, dt_ * p_.vel[i]);
+            Vec2 lo, hi;
+            treeBox(i, lo, hi);
+            particle_moved_[i] = broadphase_.move(particle_proxy_[i], lo, hi, dt_ * p_.vel[i]);
             any |= particle_moved_[i] != 0;
         }
     if (!any) return;

@@ -172,6 +172,10 @@ private:
     /// Pair-list entries [begin, end) into rows, carrying the springs by feature; returns how
     /// many points (0 on a blow-up). Apart contacts get their springs reset.
     size_t emitContactPoints(size_t begin, size_t end, ContactPointRow* rows, BlowUp& blow_up);
+    /// Particle i's box in the tree: its outline's as turned in a world with polygons (the boxes
+    /// of the bounding circles overlap far more often: 5.1 candidate pairs per touching pair of
+    /// irregular hexagons), else its circle's.
+    void treeBox(size_t i, Vec2& lo, Vec2& hi) const;
     /// A polygon's contact u through Box2D's manifold: 0 to 2 points.
     int emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up);
     /// Contact u's bodies parted: its springs reset.

@@ -71,15 +71,6 @@ void World::contactForces()
     const size_t slices = slices_.pair_begin.size() - 1;
     // Zeroed by the slices (contactSlice).
     results_.resize(slices_.seam_contacts.size());
-    if (!p_.shapes.empty()) {
-        // Each polygon turned once here rather than once per pair in the manifolds, in chunks
-        // (each chunk's sines and cosines side by side).
-        constexpr size_t kTurnChunk = 256;
-        const size_t n = p_.size();
-        parallelFor(int64_t((n + kTurnChunk - 1) / kTurnChunk), threads_, parallel(), [&](int64_t k) {
-            polygons_->turn(p_, size_t(k) * kTurnChunk, std::min(n, size_t(k + 1) * kTurnChunk));
-        });
-    }
     blow_ups_.assign(2 * slices, BlowUp{});
     block_points_.resize(slices);
     if (energy_on_) {

@@ -57,6 +57,31 @@ TEST_CASE("leaves() and leavingCircles() give MoveProxy's decision: still inside
     }
 }
 
+namespace {
+
+/// A place for an edge sweep, at random: a skin of 1e-4 to 1e-2 m, a radius of 1 to 11 skins,
+/// up to 1000 m from the origin, and a float's spacing there in metres.
+struct SweepPlace {
+    double skin, r;
+    Vec2 at;
+    double spacing(const Box2dBroadphase& bp) const
+    {
+        return std::ldexp(1.0, std::ilogb(std::max(at.x(), at.y()) * bp.unitsPerMetre()) - 23) / bp.unitsPerMetre();
+    }
+};
+
+SweepPlace sweepPlace(std::mt19937_64& rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    SweepPlace s;
+    s.skin = 1e-4 * std::pow(100.0, u(rng));
+    s.r = s.skin * (1 + 10 * u(rng));
+    s.at = Vec2(1000 * u(rng), 500 * u(rng));
+    return s;
+}
+
+} // namespace
+
 TEST_CASE("leavingCircles: at the fat box's edges, where floats round, still Box2D's answer")
 {
     // Far from the origin a tree unit's float spacing is 1e-4 to 1e-2 of the margin: centres are
@@ -69,10 +94,11 @@ TEST_CASE("leavingCircles: at the fat box's edges, where floats round, still Box
     const Vec2 still(0, 0);
     int differ = 0, left = 0, stayed = 0;
     for (int start = 0; start < 48; ++start) {
-        const double skin = 1e-4 * std::pow(100.0, u(rng)), r = skin * (1 + 10 * u(rng));
+        const SweepPlace place = sweepPlace(rng);
+        const double skin = place.skin, r = place.r;
         Box2dBroadphase bp(skin);
-        const Vec2 at(1000 * u(rng), 500 * u(rng));
-        const double spacing = std::ldexp(1.0, std::ilogb(std::max(at.x(), at.y()) * bp.unitsPerMetre()) - 23) / bp.unitsPerMetre();
+        const Vec2 at = place.at;
+        const double spacing = place.spacing(bp);
         const auto sweep = [&](int proxy, const Vec2& from, const Vec2& along) {
             for (int k = -3000; k <= 3000; ++k) {
                 const Vec2 c = from + 1e-3 * spacing * k * along;
@@ -119,4 +145,78 @@ TEST_CASE("leavingCircles after renumberParticles: each particle's stay box goes
     CHECK(bp.leavingCircles(0, 2, proxy.data(), centre.data(), radius.data(), still.data(), 1.0, moved.data()));
     CHECK(moved[0] == 1);
     CHECK(moved[1] == 0);
+}
+
+TEST_CASE("leavingBoxes: an outline's box, changing its size as it turns, still Box2D's answer")
+{
+    // A world with polygons boxes each particle by its outline: the box's corners move apart and
+    // together as it turns, so each corner has its own stay box. Random walks of both corners (the
+    // size too), fast moves now and then, near the origin and 150 m from it; then each corner
+    // alone swept across every edge of its stay, in steps of a thousandth of a float spacing.
+    for (const double offset : {0.0, 150.0}) {
+        CAPTURE(offset);
+        const double skin = 1e-3, r = 3e-3;
+        Box2dBroadphase bp(skin);
+        bp.clear(true);
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        const int n = 20;
+        std::vector<int> proxies(n);
+        std::vector<BodyBox> boxes(n);
+        std::vector<Vec2> moves(n);
+        std::vector<uint8_t> flags(n, 2);
+        int differ = 0, reinserted = 0, kept = 0;
+        for (int body = 0; body < n; ++body) {
+            const size_t b = size_t(body);
+            Vec2 c(offset + 0.01 * body, offset + 0.2), half(r, 0.5 * r);
+            boxes[b] = BodyBox{c.x() - half.x(), c.y() - half.y(), c.x() + half.x(), c.y() + half.y()};
+            const int proxy = proxies[b] = bp.add(body, boxes[b].lo(), boxes[b].hi());
+            for (int k = 0; k < 400; ++k) {
+                const double scale = k % 50 == 0 ? 20 * skin : (k % 7 == 0 ? 2 * skin : 0.2 * skin);
+                const Vec2 d(scale * u(rng), scale * u(rng));
+                c += d;
+                half = (half + 0.3 * skin * Vec2(u(rng), u(rng))).cwiseMax(0.2 * r).cwiseMin(2 * r);
+                boxes[b] = BodyBox{c.x() - half.x(), c.y() - half.y(), c.x() + half.x(), c.y() + half.y()};
+                moves[b] = d, flags[b] = 2;
+                const bool any = bp.leavingBoxes(b, b + 1, proxies.data(), boxes.data(), moves.data(), 1.0, flags.data());
+                const bool moved = bp.move(proxy, boxes[b].lo(), boxes[b].hi(), d);
+                differ += flags[b] != moved || any != moved;
+                (moved ? reinserted : kept) += 1;
+            }
+        }
+        CHECK(differ == 0);
+        CHECK(reinserted > 1000);
+        CHECK(kept > 1000);
+    }
+    std::mt19937_64 rng(13);
+    int differ = 0, left = 0, stayed = 0;
+    for (int start = 0; start < 24; ++start) {
+        const SweepPlace place = sweepPlace(rng);
+        Box2dBroadphase bp(place.skin);
+        bp.clear(true);
+        const double skin = place.skin, r = place.r, spacing = place.spacing(bp);
+        const Vec2 at = place.at, rr(r, r), still(0, 0);
+        int proxy = bp.add(0, at - rr, at + rr);
+        // Each corner alone, on either axis, across T's edge (1 margin out) and across the huge
+        // box's (4 margins in: T then 5 margins beyond the corner), the other corner where it was.
+        for (int corner = 0; corner < 2; ++corner)
+            for (const Vec2& axis : {Vec2(1, 0), Vec2(0, 1)})
+                for (const double edge : {1.0, -4.0}) {
+                    const Vec2 out = (corner == 0 ? -1.0 : 1.0) * edge * skin * axis;
+                    for (int k = -3000; k <= 3000; k += 3) {
+                        const Vec2 shift = out + 1e-3 * spacing * k * axis;
+                        BodyBox box{at.x() - r, at.y() - r, at.x() + r, at.y() + r};
+                        if (corner == 0) box.lo_x += shift.x(), box.lo_y += shift.y();
+                        else box.hi_x += shift.x(), box.hi_y += shift.y();
+                        uint8_t moved = 2;
+                        bp.leavingBoxes(0, 1, &proxy, &box, &still, 1.0, &moved);
+                        const bool exact = bp.leaves(proxy, box.lo(), box.hi(), still);
+                        differ += moved != exact;
+                        (exact ? left : stayed) += 1;
+                    }
+                }
+    }
+    CHECK(differ == 0);
+    CHECK(left > 50000);
+    CHECK(stayed > 50000);
 }

@@ -286,3 +286,58 @@ TEST_CASE("the outlines' boxes, as turned, reject a candidate pair only when the
         }
     }
 }
+
+TEST_CASE("a thin rectangle turning in place strikes a disc beyond its box's first reach: the tree follows the outline")
+{
+    // In a world with polygons the tree boxes each polygon by its outline's box, which grows and
+    // shrinks as the outline turns with its centre still: a rectangle 2 x 20 mm, upright, its box
+    // +-1 mm wide, turning towards a disc whose box begins 4 mm away. Unless the tree reinserts
+    // it as it turns, the pair is never a candidate and the tip passes through the disc.
+    WorldDef def;
+    def.gravity_m_s2 = Vec2::Zero();
+    def.contact.damping = "none";
+    def.contact.rolling = "none";
+    const double w = 1e-3, l = 10e-3, r = 2e-3;
+    Particles p;
+    p.addPolygon(Vec2(0, 0), makeShape({Vec2(-w, -l), Vec2(w, -l), Vec2(w, l), Vec2(-w, l)}), 3000);
+    p.addDisc(Vec2(6e-3, 0), r, 3000);
+    p.omega[0] = 20.0;  // the lower tip swings towards +x
+    World w_(def, std::move(p), {});
+    REQUIRE(w_.contacts().particle.empty());  // not a candidate at first: the boxes are apart
+    bool touched = false;
+    while (w_.time() < 0.1) {
+        w_.step();
+        touched |= w_.contacts().touchingCount() > 0;
+    }
+    const Particles& q = w_.particles();
+    CHECK(touched);
+    CHECK(q.vel[1].x() > 0.01);  // pushed away along +x (the tip's speed is 0.2 m/s)
+    const Vec2 momentum = q.mass[0] * q.vel[0] + q.mass[1] * q.vel[1];
+    CHECK(momentum.norm() < 1e-9 * q.mass[1] * q.vel[1].norm());
+}
+
+TEST_CASE("the tree boxes a polygon by its outline as turned: a candidate pair comes and goes as the box sweeps past a disc")
+{
+    // The same rectangle turning freely; a disc off its diagonal, beyond the tip's circle (10.05 mm
+    // against 10.3 mm), so never touched. The outline's box reaches the disc's near 45 degrees and
+    // leaves it again near 90: the pair must appear and vanish. A tree boxing the bounding circle
+    // would hold the pair throughout; one never reinserting as the outline turns, never.
+    WorldDef def;
+    def.gravity_m_s2 = Vec2::Zero();
+    const double w = 1e-3, l = 10e-3;
+    Particles p;
+    p.addPolygon(Vec2(0, 0), makeShape({Vec2(-w, -l), Vec2(w, -l), Vec2(w, l), Vec2(-w, l)}), 3000);
+    p.addDisc(Vec2(8e-3, 8e-3), 1e-3, 3000);
+    p.omega[0] = 10.0;
+    World world(def, std::move(p), {});
+    bool seen = false, gone = false;
+    while (world.particles().angle[0] < 0.5 * M_PI) {
+        world.step();
+        const bool candidate = !world.contacts().particle.empty();
+        seen |= candidate;
+        gone |= seen && !candidate;
+        REQUIRE(world.contacts().touchingCount() == 0);
+    }
+    CHECK(seen);
+    CHECK(gone);
+}
