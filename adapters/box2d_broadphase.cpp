@@ -155,7 +155,9 @@ bool Box2dBroadphase::leavingBoxes(size_t begin, size_t end, const int* proxy, c
 {
     const StayBox* const stay = stay_.data();
     const double scale = scale_;
-    const auto in = [](const float* b, double x, double y) { return x >= double(b[0]) && y >= double(b[1]) && x <= double(b[2]) && y <= double(b[3]); };
+    const auto in = [](const float* b, double x, double y) {
+        return x >= double(b[0]) && y >= double(b[1]) && x <= double(b[2]) && y <= double(b[3]);
+    };
     bool any = false;
     for (size_t i = begin; i < end; ++i) {
         // Both corners in their stay boxes: the box cannot have left (keepStayBox).
