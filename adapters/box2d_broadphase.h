@@ -90,10 +90,10 @@ private:
 
     /// Where a particle's centre may go, in metres, while the tree's fat box certainly keeps it
     /// (the tight box inside, the fat box not 4 margins too big), set at each insertion; with
-    /// outlines, two per particle, where each corner of its box may go: x low,
-    /// y low, x high, y high, rounded inwards to float (16 bytes, not 32). leavingCircles reads
-    /// these in particle order, and Box2D's own test (a 48-byte tree node) only for a centre
-    /// outside them. Kept per particle, not per proxy: proxy ids run to twice the bodies (the
+    /// outlines, two per particle, where each corner of its box may go: x low, y low, x high,
+    /// y high, rounded inwards to float (16 bytes, not 32). leavingCircles and leavingBoxes read
+    /// these in particle order, and Box2D's own test (a 48-byte tree node) only for a centre or
+    /// corner outside them. Kept per particle, not per proxy: proxy ids run to twice the bodies (the
     /// tree's inner nodes share the id space), so per proxy they cost 32 bytes a particle.
     struct StayBox {
         float bound[4];

@@ -195,7 +195,7 @@ void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
                 continue;
             }
             const double r = p.radius[i];
-            boxes_[i] = Box{p.pos[i].x() - r, p.pos[i].y() - r, p.pos[i].x() + r, p.pos[i].y() + r};
+            boxes_[i] = BodyBox{p.pos[i].x() - r, p.pos[i].y() - r, p.pos[i].x() + r, p.pos[i].y() + r};
         }
     }
 }
@@ -220,7 +220,7 @@ void Box2dPolygons::turnOne(const Particles& p, size_t i, double sn, double c)
         store2(q.plane + k, tx * vx + ty * vy);
         lo_x = min2(lo_x, vx), lo_y = min2(lo_y, vy), hi_x = max2(hi_x, vx), hi_y = max2(hi_y, vy);
     }
-    boxes_[i] = Box{std::min(lo_x[0], lo_x[1]), std::min(lo_y[0], lo_y[1]), std::max(hi_x[0], hi_x[1]), std::max(hi_y[0], hi_y[1])};
+    boxes_[i] = BodyBox{std::min(lo_x[0], lo_x[1]), std::min(lo_y[0], lo_y[1]), std::max(hi_x[0], hi_x[1]), std::max(hi_y[0], hi_y[1])};
 }
 
 namespace {

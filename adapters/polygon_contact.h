@@ -45,8 +45,8 @@ public:
     /// tree's margin.
     bool boxesOverlap(int i, int j) const
     {
-        const Box& a = boxes_[size_t(i)];
-        const Box& b = boxes_[size_t(j)];
+        const BodyBox& a = boxes_[size_t(i)];
+        const BodyBox& b = boxes_[size_t(j)];
         return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
     }
 
@@ -55,10 +55,9 @@ public:
     const std::vector<BodyBox>& boxes() const { return boxes_; }
 
 private:
-    using Box = BodyBox;
     void turnOne(const Particles& p, size_t i, double sin_angle, double cos_angle);
     std::unique_ptr<Table> table_;
-    std::vector<Box> boxes_;  ///< per particle, set by turn(); empty in a world of discs only
+    std::vector<BodyBox> boxes_;  ///< per particle, set by turn(); empty in a world of discs only
     double scale_;
 };
 
