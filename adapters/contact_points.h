@@ -19,6 +19,7 @@ struct ContactPointRow {
     uint8_t feature;   ///< the point's compactFeature (0 for discs): carries the spring
     uint8_t k;         ///< point of the manifold, 0 or 1
     uint8_t count;     ///< points in the manifold, 1 or 2
+    uint8_t split;     ///< the pair's springs and dashpots are split over this many points: 1 (discs, spheres), 2 (polygons)
     uint16_t pair;     ///< the contact's entry in the law's pair table (pp, or pw for a wall)
     bool sliding;      ///< filled in by the evaluation
     Vec2 normal;       ///< unit, from the first body to the second

@@ -30,12 +30,12 @@ struct BodyArrays {
     explicit BodyArrays(const Particles& p) : pos(p.pos.data()), vel(p.vel.data()), omega(p.omega.data()), radius(p.radius.data()) {}
 };
 
-/// One point of contact c into `row`: kinematics, the point's share of the dashpots, and the
-/// spring carried over by feature (compactFeature; a new feature starts unloaded). first < 0: the
-/// wall is first.
+/// One point of contact c into `row`: kinematics, the point's share of the dashpots (split: 1 for a
+/// disc's one point, 2 for a polygon's), and the spring carried over by feature (compactFeature; a
+/// new feature starts unloaded). first < 0: the wall is first.
 inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first, const WallState* wall, int second,
                      const Vec2& normal, const Vec2& point, double overlap, uint8_t feature, int k, int count,
-                     bool hertz, ContactPointRow& row)
+                     int split, bool hertz, ContactPointRow& row)
 {
     row.contact = int32_t(u);
     row.first = first;
@@ -50,9 +50,11 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
         const double r_star = effectiveRadius(p.radius[second], wall ? INFINITY : p.radius[first]);
         row.motion.contact_radius_m = hertzContactRadius(r_star, overlap);
     }
-    // Each point of a two-point manifold carries half the pair's springs and dashpots, so a
-    // face contact is as stiff as a disc's at the same overlap.
-    const double share = count == 1 ? 1.0 : 0.5;
+    // Each point of a polygon's manifold carries half the pair's springs and dashpots, with one
+    // point as with two: a face contact is as stiff as a disc's at the same overlap, and the force
+    // stays continuous as a point enters or leaves. A share of 1/count doubled a point's force
+    // as its partner left and put energy in (README, "Polygons").
+    const double share = split == 1 ? 1.0 : 0.5;
     row.root_m = share * c.root_m;
     row.xi = 0.0;
     for (int q = 0; q < c.points; ++q)
@@ -61,6 +63,7 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
     row.feature = feature;
     row.k = uint8_t(k);
     row.count = uint8_t(count);
+    row.split = uint8_t(split);
 }
 
 } // namespace
@@ -162,7 +165,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
             }
             const double r_min = std::min(b.radius[c.i], b.radius[c.j]);
             if (g.overlap > max_overlap * r_min) blowUp(blow_up, c, c.i, c.j, g.overlap, r_min);
-            writeRow(b, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
+            writeRow(b, c, u, c.i, nullptr, c.j, g.normal, g.point, g.overlap, 0, 0, 1, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
@@ -178,7 +181,7 @@ size_t World::emitContactPoints(size_t begin, size_t end, ContactPointRow* rows,
                 continue;
             }
             if (g.overlap > max_overlap * b.radius[c.i]) blowUp(blow_up, c, -1, c.i, g.overlap, b.radius[c.i]);
-            writeRow(b, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, hertz, rows[count++]);
+            writeRow(b, c, u, -1, &w, c.i, g.normal, g.point, g.overlap, 0, 0, 1, 1, hertz, rows[count++]);
         }
         if (blow_up.hit) return 0;
     }
@@ -203,7 +206,7 @@ int World::emitManifoldPoints(size_t u, ContactPointRow* rows, BlowUp& blow_up)
             blowUp(blow_up, c, first, second, m.overlap[k], r_min);
             return 0;
         }
-        writeRow(b, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], compactFeature(m.feature[k]), k, m.count, false, rows[k]);
+        writeRow(b, c, u, first, w, second, m.normal, m.point[k], m.overlap[k], compactFeature(m.feature[k]), k, m.count, 2, false, rows[k]);
     }
     return m.count;
 }
@@ -225,7 +228,7 @@ void World::evaluateContactPoints(ContactPointRow* rows, size_t count, ContactEn
     for (size_t q = 0; q < count; ++q) {
         ContactPointRow& r = rows[q];
         const PairLaw& pl = table[r.first < 0][r.pair];
-        const double k_n = (r.count > 1 ? 0.5 : 1.0) * pl.k_n;
+        const double k_n = (r.split > 1 ? 0.5 : 1.0) * pl.k_n;
         // Hertz: per metre of contact radius (hertz.h); spheres make one-point contacts only.
         const double c_n = r.root_m * pl.c_n_per_root_m, c_t = r.root_m * pl.c_t_per_root_m;
         const PointParams p = kHertz ? PointParams{kHertzNormal * pl.e_star, c_n, friction,

@@ -51,12 +51,13 @@ double World::partingEnergy(const Contact& c, size_t u) const
     if (!c.touching || law_.normal == NormalModel::hertz) return 0.0;
     const bool wall = u >= contacts_.particle.size();
     const PairLaw& pl = pairLaw(c, wall);
-    // Each point of a two-point manifold carries half the pair's springs (world_contacts.cpp).
-    const double k_t = (c.points > 1 ? 0.5 : 1.0) * pl.kappa * pl.k_n;
+    // Two discs, or a disc and a wall: one point. Any polygon: each point of its manifold carries
+    // half the pair's springs, with one point as with two (world_contacts.cpp).
+    const bool rolls = p_.isDisc(wall ? c.i : c.j) && (wall || p_.isDisc(c.i));
+    const double k_t = (rolls ? 1.0 : 0.5) * pl.kappa * pl.k_n;
     double e = 0.0;
     for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
     // The rolling spring: discs only (a polygon's xi[1] is its second point's spring, counted above).
-    const bool rolls = p_.isDisc(wall ? c.i : c.j) && (wall || p_.isDisc(c.i));
     if (law_.rolling == RollingModel::epsd && rolls) {
         const double k_r = rollingParams(c, wall ? -1 : c.i, wall ? c.i : c.j, 0.0).k_r;
         e += 0.5 * k_r * c.theta_r() * c.theta_r();

@@ -1,11 +1,12 @@
 // The energy balance (adapters/energy_balance.h) against closed forms: a bounce loses (1 - e^2)
 // of its impact energy in the normal dashpot, a sliding block loses all its kinetic energy in the
 // slider, a launched disc that rolls off loses a third, a floor moving up does the work that lifts
-// the disc, a moving frame's force does the work the disc gains; and a settling packing's balance
-// closes within 1 % of the work done.
+// the disc, a moving frame's force does the work the disc gains, an undamped polygon bouncing on
+// the floor keeps its energy; and a settling packing's balance closes within 1 % of the work done.
 #include <doctest/doctest.h>
 
 #include "packing.h"
+#include "polygon_shape.h"
 #include "scenes.h"
 
 using namespace oh;
@@ -55,6 +56,45 @@ TEST_CASE("energy: a disc dropped on the floor loses (1 - e^2) of its impact ene
         CHECK(b.gravity == doctest::Approx(-w.particles().mass[0] * 9.81 * (w.particles().pos[0].y() - kR - drop)).epsilon(1e-9));
         CHECK(std::abs(residual(w)) < 0.03 * impact);  // the integrator's error at contact start and end
     }
+}
+
+TEST_CASE("energy: a polygon bouncing on the floor undamped and frictionless keeps its energy as its points come and go")
+{
+    // Corners and faces strike and leave the floor, and the manifold goes from one point to two
+    // and back dozens of times. Each point carries half the pair's spring, with one point as with
+    // two, so the force is conservative and what is left of the balance is the integrator's error,
+    // which falls as dt^2: at most 0.17, 0.008 and 0.001 m g h at time-step safeties 0.2, 0.05 and
+    // 0.0125 over these nine drops (measured). A share of 1/count doubled a point's force as its
+    // partner left: 0.5 to 1.1 m g h at both finer steps, not falling with dt.
+    WorldDef def = balanced();
+    def.contact.damping = "none";
+    def.contact.tangential = "none";
+    def.contact.tangential_damping_ratio = 0.0;
+    def.time_step_safety = 0.05;
+    for (int sides : {4, 6, 8})
+        for (double tilt : {0.05, 0.2, 0.4}) {
+            CAPTURE(sides);
+            CAPTURE(tilt);
+            const double drop = 2e-3;  // m, from the lowest corner to the floor
+            const PolygonShape shape = regularPolygon(sides, 5e-3, tilt);
+            double lowest = 0.0;
+            for (int k = 0; k < shape.count; ++k) lowest = std::min(lowest, shape.v[k].y());
+            Particles p;
+            p.addPolygon(Vec2(0.0, drop - lowest), shape, def.material.density_kg_m3);
+            World w(def, std::move(p), {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}});
+            const double mgh = w.particles().mass[0] * 9.81 * drop;
+            double worst = 0.0;
+            int changes = 0, points = 0;
+            while (w.time() < 1.0) {
+                w.step();
+                const int now = w.contacts().wall.empty() ? 0 : w.contacts().wall[0].points;
+                changes += now != points;
+                points = now;
+                worst = std::max(worst, std::abs(residual(w)));
+            }
+            CHECK(changes >= 20);
+            CHECK(worst < 0.02 * mgh);
+        }
 }
 
 TEST_CASE("energy: a block sliding to rest dissipates its kinetic energy in the slider")
