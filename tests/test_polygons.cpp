@@ -162,30 +162,31 @@ TEST_CASE("a settled box of polygons: bottom normal + side shear = weight within
     fill.x_max_m = 0.1;
     fill.y_max_m = 0.4;
     fill.count = 150;
-    Particles sites = latticeFill(fill, SizeDistributionDef{});
-    Particles p;
-    // Seed 12: some packings of hexagons (seed 11 here since the contact stage sums a manifold's
-    // points per contact; 4 of 15 seeds) keep one caged hexagon spinning with ~1e-6 J/m, which no
-    // damping removes. That is a finding about polygon contacts (README, "Polygons"), not the
-    // balance this test checks, so the test takes a packing that settles.
-    Rng rng(12);
-    for (size_t i = 0; i < sites.size(); ++i)
-        p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
-    WorldDef def;
-    def.contact.rolling = "none";
-    World w(def, std::move(p), boxWalls(0.1, 0.4, false));
-    w.advanceTo(1.5);
-    REQUIRE(w.kineticEnergy() < 1e-10);
-    WallSensors sensors(w, WallSensorDef{});
-    sensors.reset(w.time());
-    for (int k = 0; k < 200; ++k) {
-        w.step();
-        sensors.observe(w);
+    const Particles sites = latticeFill(fill, SizeDistributionDef{});
+    // Seeds 2 and 5 kept one caged hexagon spinning (1e-7 and 5e-6 J/m at 1.5 s, 4 of 15 seeds)
+    // while a manifold's points shared the pair's spring by their count (README, "Polygons").
+    for (const uint64_t seed : {12, 2, 5}) {
+        CAPTURE(seed);
+        Particles p;
+        Rng rng(seed);
+        for (size_t i = 0; i < sites.size(); ++i)
+            p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
+        WorldDef def;
+        def.contact.rolling = "none";
+        World w(def, std::move(p), boxWalls(0.1, 0.4, false));
+        w.advanceTo(1.5);
+        REQUIRE(w.kineticEnergy() < 1e-10);
+        WallSensors sensors(w, WallSensorDef{});
+        sensors.reset(w.time());
+        for (int k = 0; k < 200; ++k) {
+            w.step();
+            sensors.observe(w);
+        }
+        const double carried = sensors.profile(0, w.time()).normal_force_n - sensors.profile(1, w.time()).shear_force_n -
+                               sensors.profile(2, w.time()).shear_force_n;
+        INFO("kinetic energy " << w.kineticEnergy() << " J/m");
+        CHECK(std::abs(carried / (w.totalMass() * 9.81) - 1.0) < 1e-3);
     }
-    const double carried = sensors.profile(0, w.time()).normal_force_n - sensors.profile(1, w.time()).shear_force_n -
-                           sensors.profile(2, w.time()).shear_force_n;
-    INFO("kinetic energy " << w.kineticEnergy() << " J/m");
-    CHECK(std::abs(carried / (w.totalMass() * 9.81) - 1.0) < 1e-3);
 }
 
 TEST_CASE("the paper's cap M_lim = alpha m g r is each disc's own, no polygon's, and none without the paper's law")
