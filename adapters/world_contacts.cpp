@@ -50,11 +50,13 @@ inline void writeRow(const BodyArrays& p, const Contact& c, size_t u, int first,
         const double r_star = effectiveRadius(p.radius[second], wall ? INFINITY : p.radius[first]);
         row.motion.contact_radius_m = hertzContactRadius(r_star, overlap);
     }
-    // Each point of a polygon's manifold carries half the pair's springs and dashpots, with one
-    // point as with two: a face contact is as stiff as a disc's at the same overlap, and the force
-    // stays continuous as a point enters or leaves. A share of 1/count doubled a point's force
-    // as its partner left and put energy in (README, "Polygons").
-    const double share = split == 1 ? 1.0 : 0.5;
+    // Each point of a polygon's manifold carries half the pair's springs, with one point as with
+    // two: a face contact is as stiff as a disc's at the same overlap, and the spring force stays
+    // continuous as a point enters or leaves. A share of 1/count doubled a point's force as its
+    // partner left and put energy in (README, "Polygons"). The dashpots keep the pair's damping
+    // ratio on the springs the contact has: 1/sqrt(2) of the pair's on a lone point (its spring
+    // is half the pair's), half on each of two. A dashpot's jump takes energy, never gives it.
+    const double share = split == 1 ? 1.0 : (count == 1 ? M_SQRT1_2 : 0.5);
     row.root_m = share * c.root_m;
     row.xi = 0.0;
     for (int q = 0; q < c.points; ++q)

@@ -82,6 +82,55 @@ TEST_CASE("a square resting flat on a wall: normal force m g within 1e-6, sinks 
     CHECK(std::abs(w.particles().angle[0] - angle0) < 1e-9);
 }
 
+TEST_CASE("a square striking the floor on a corner, or flat on a face, rebounds at the pair's restitution e")
+{
+    // Without gravity or friction, straight down: a lone corner point (spring K_n/2, dashpot
+    // C/sqrt(2)) and a face's two points (K_n/2 and C/2 each) both keep the pair's damping
+    // ratio, so both rebound at e, as a disc does; the contact lasts pi / omega_d, the corner's
+    // sqrt(2) times the face's. At time-step safety 0.02 (some 140 to 200 steps in contact) the
+    // integrator's error is 1.4 % at e = 0.3, a disc's and a face's alike; at the default 0.2
+    // (13 steps) it is 16 %.
+    for (double e : {0.3, 0.8}) {
+        for (const bool corner : {true, false}) {
+            CAPTURE(e);
+            CAPTURE(corner);
+            WorldDef def;
+            def.gravity_m_s2 = Vec2::Zero();
+            def.contact.rolling = "none";
+            def.contact.tangential = "none";
+            def.contact.tangential_damping_ratio = 0.0;
+            def.contact.damping = "restitution";
+            def.contact.restitution = e;
+            def.time_step_safety = 0.02;
+            const PolygonShape square = regularPolygon(4, 5e-3, corner ? -M_PI / 2 : -M_PI / 4);
+            double lowest = 0.0;
+            for (int k = 0; k < square.count; ++k) lowest = std::min(lowest, square.v[k].y());
+            Particles p;
+            p.addPolygon(Vec2(0.0, 1e-4 - lowest), square, 3000.0);
+            const double v0 = 0.5;  // m/s
+            p.vel[0] = Vec2(0.0, -v0);
+            World w(def, std::move(p), {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}});
+            double t_on = -1, t_off = -1;
+            int points = 0;
+            while (t_off < 0 && w.time() < 0.05) {
+                w.step();
+                const bool touching = w.contacts().touchingCount() > 0;
+                if (touching && t_on < 0) t_on = w.time(), points = w.contacts().wall[0].points;
+                if (!touching && t_on >= 0) t_off = w.time();
+            }
+            REQUIRE(t_off > 0);
+            CHECK(points == (corner ? 1 : 2));
+            CHECK(w.particles().vel[0].y() / v0 == doctest::Approx(e).epsilon(0.02));
+            CHECK(std::abs(w.particles().vel[0].x()) < 1e-9 * v0);
+            CHECK(std::abs(w.particles().omega[0]) < 1e-6);
+            const double m = w.particles().mass[0], k = (corner ? 0.5 : 1.0) * w.law().k_n_pw;
+            const double zeta = -std::log(e) / std::sqrt(M_PI * M_PI + std::log(e) * std::log(e));
+            const double duration = M_PI / (std::sqrt(k / m) * std::sqrt(1 - zeta * zeta));
+            CHECK((t_off - t_on) / duration == doctest::Approx(1.0).epsilon(0.05));
+        }
+    }
+}
+
 TEST_CASE("a square on an incline sticks below tan(theta) = mu and slides above it")
 {
     WorldDef def;
