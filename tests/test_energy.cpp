@@ -65,7 +65,8 @@ TEST_CASE("energy: a polygon bouncing on the floor undamped and frictionless kee
     // two, so the force is conservative and what is left of the balance is the integrator's error,
     // which falls as dt^2: at most 0.17, 0.008 and 0.001 m g h at time-step safeties 0.2, 0.05 and
     // 0.0125 over these nine drops (measured). A share of 1/count doubled a point's force as its
-    // partner left: 0.5 to 1.1 m g h at both finer steps, not falling with dt.
+    // partner left: 0.47 to 1.05 m g h at both finer steps (the hexagon at 0.2 rad, the octagon
+    // at 0.05 rad), not falling with dt.
     WorldDef def = balanced();
     def.contact.damping = "none";
     def.contact.tangential = "none";
