@@ -1,5 +1,6 @@
 #pragma once
 // Small scenes shared by the tests.
+#include <algorithm>
 #include <cmath>
 
 #include "world.h"
@@ -30,6 +31,19 @@ inline World discOnIncline(WorldDef def, double theta_rad, double r = 4e-3)
     def.gravity_m_s2 = 9.81 * Vec2(std::sin(theta_rad), -std::cos(theta_rad));
     Particles p;
     p.addDisc(Vec2(0.0, r), r, def.material.density_kg_m3);
+    std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
+    return World(def, std::move(p), std::move(walls));
+}
+
+/// One polygon whose lowest vertex is `lift` above a long floor along x, moving at v; gravity
+/// as def gives it.
+inline World polygonOverFloor(const WorldDef& def, const PolygonShape& s, double lift = 0.0, const Vec2& v = Vec2::Zero())
+{
+    double bottom = 0;
+    for (int k = 0; k < s.count; ++k) bottom = std::min(bottom, s.v[k].y());
+    Particles p;
+    p.addPolygon(Vec2(0.0, -bottom + lift), s, def.material.density_kg_m3);
+    p.vel[0] = v;
     std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
     return World(def, std::move(p), std::move(walls));
 }

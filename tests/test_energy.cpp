@@ -77,12 +77,7 @@ TEST_CASE("energy: a polygon bouncing on the floor undamped and frictionless kee
             CAPTURE(sides);
             CAPTURE(tilt);
             const double drop = 2e-3;  // m, from the lowest corner to the floor
-            const PolygonShape shape = regularPolygon(sides, 5e-3, tilt);
-            double lowest = 0.0;
-            for (int k = 0; k < shape.count; ++k) lowest = std::min(lowest, shape.v[k].y());
-            Particles p;
-            p.addPolygon(Vec2(0.0, drop - lowest), shape, def.material.density_kg_m3);
-            World w(def, std::move(p), {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}});
+            World w = polygonOverFloor(def, regularPolygon(sides, 5e-3, tilt), drop);
             const double mgh = w.particles().mass[0] * 9.81 * drop;
             double worst = 0.0;
             int changes = 0, points = 0;

@@ -24,12 +24,7 @@ PolygonShape rectangle(double w, double h)
 World polygonOnIncline(WorldDef def, const PolygonShape& s, double theta, double lift = 0.0)
 {
     def.gravity_m_s2 = 9.81 * Vec2(std::sin(theta), -std::cos(theta));
-    double bottom = 0;
-    for (int k = 0; k < s.count; ++k) bottom = std::min(bottom, s.v[k].y());
-    Particles p;
-    p.addPolygon(Vec2(0.0, -bottom + lift), s, def.material.density_kg_m3);
-    std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
-    return World(def, std::move(p), std::move(walls));
+    return polygonOverFloor(def, s, lift);
 }
 
 } // namespace
@@ -102,14 +97,8 @@ TEST_CASE("a square striking the floor on a corner, or flat on a face, rebounds 
             def.contact.damping = "restitution";
             def.contact.restitution = e;
             def.time_step_safety = 0.02;
-            const PolygonShape square = regularPolygon(4, 5e-3, corner ? -M_PI / 2 : -M_PI / 4);
-            double lowest = 0.0;
-            for (int k = 0; k < square.count; ++k) lowest = std::min(lowest, square.v[k].y());
-            Particles p;
-            p.addPolygon(Vec2(0.0, 1e-4 - lowest), square, 3000.0);
             const double v0 = 0.5;  // m/s
-            p.vel[0] = Vec2(0.0, -v0);
-            World w(def, std::move(p), {{"floor", Vec2(-1.0, 0.0), Vec2(1.0, 0.0), {}}});
+            World w = polygonOverFloor(def, regularPolygon(4, 5e-3, corner ? -M_PI / 2 : -M_PI / 4), 1e-4, Vec2(0.0, -v0));
             double t_on = -1, t_off = -1;
             int points = 0;
             while (t_off < 0 && w.time() < 0.05) {
