@@ -24,7 +24,7 @@ struct Contact {
     uint8_t points = 0;           ///< manifold points in the last step (0: apart)
     bool touching = false;
     bool sliding = false;
-    uint8_t axis = 0;             ///< polygon pairs: the last separating face (collidePolygons), 0 none
+    uint8_t axis = 0;             ///< polygon pairs: the last separating face or best faces (collidePolygons' hint), 0 none
     uint8_t feature[2] = {0, 0};  ///< each point's contact feature (polygons; compactFeature), to carry xi
     // What the last step computed, for sensors and output:
     double f_n = 0;     ///< normal force, N/m (>= 0), summed over the manifold points

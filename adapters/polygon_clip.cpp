@@ -26,16 +26,20 @@ uint32_t swapped(uint32_t key)
 /// b's nearest vertex along any direction lies at least b's inradius behind b's centroid: a face
 /// whose centroid distance less that inradius is below the best so far cannot win, and is
 /// skipped (a thousandth of the inradius is kept as margin, far above rounding, so the skip
-/// never changes the answer). The face with the centroid furthest in front goes first.
-double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face)
+/// never changes the answer). The face `start` goes first where it is one of a's (the pair's
+/// best face of the last step: it most often still is), or else the face with the centroid
+/// furthest in front. Which goes first does not change the answer, only how soon it is found.
+double maxSeparation(const ConvexOutline& a, const ConvexOutline& b, int& face, int start)
 {
-    // The running best is kept in a register: read back from bound[], each step waited on the last.
     double bound[kMaxPolygonVertices];
-    int first = 0;
-    double top = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < a.count; ++i) {
-        bound[i] = a.nx[i] * b.centre.x() + a.ny[i] * b.centre.y() - a.plane[i];
-        if (bound[i] > top) top = bound[i], first = i;
+    for (int i = 0; i < a.count; ++i) bound[i] = a.nx[i] * b.centre.x() + a.ny[i] * b.centre.y() - a.plane[i];
+    int first = start;
+    if (first < 0 || first >= a.count) {
+        // The running best is kept in a register: read back from bound[], each step waited on the last.
+        double top = bound[0];
+        first = 0;
+        for (int i = 1; i < a.count; ++i)
+            if (bound[i] > top) top = bound[i], first = i;
     }
     // Two vertices at a time, each lane its own running minimum (a minimum is exact, so the
     // order does not change it); an odd last vertex fills both lanes. The offset comes off once.
@@ -129,16 +133,23 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
     // One result, returned by every path: built in place in the caller's (no copies).
     ManifoldContact out;
     out.count = 0;
-    if (axis && *axis > 0) {
+    // The pair's hint (axis): a separating face of the last step, tried first; or, for a pair
+    // that touched, its two best faces, where the searches start.
+    constexpr int kTouching = 1 + 2 * kMaxPolygonVertices;
+    int start_a = -1, start_b = -1;
+    if (axis && *axis > 0 && *axis < kTouching) {
         const int k = *axis - 1;
         if (k < kMaxPolygonVertices ? separates(a, b, k) : separates(b, a, k - kMaxPolygonVertices)) return out;
+    } else if (axis && *axis >= kTouching) {
+        start_a = (*axis - kTouching) % kMaxPolygonVertices, start_b = (*axis - kTouching) / kMaxPolygonVertices;
     }
     int face_a = 0, face_b = 0;
-    const double sep_a = maxSeparation(a, b, face_a);
+    const double sep_a = maxSeparation(a, b, face_a, start_a);
     if (axis) *axis = sep_a > 0.0 ? uint8_t(1 + face_a) : 0;
     if (sep_a > 0.0) return out;
-    const double sep_b = maxSeparation(b, a, face_b);
-    if (axis && sep_b > 0.0) *axis = uint8_t(1 + kMaxPolygonVertices + face_b);
+    const double sep_b = maxSeparation(b, a, face_b, start_b);
+    if (axis)
+        *axis = sep_b > 0.0 ? uint8_t(1 + kMaxPolygonVertices + face_b) : uint8_t(kTouching + face_a + kMaxPolygonVertices * face_b);
     if (sep_b > 0.0) return out;
     // Box2D's incident edge is the one whose normal is most against the reference face's. Of
     // two nearly collinear edges it can take the short one beside the face, which clips to

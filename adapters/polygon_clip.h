@@ -27,10 +27,13 @@ struct ConvexOutline {
 /// overlap, and Box2D's feature keys (the same keys, so a tangential spring keeps its point).
 /// tol_m: how much deeper b's best axis must be before its face is taken as the reference
 /// (Box2D's 0.1 linear slop), so that the reference does not flip between near ties.
-/// axis (may be null): the pair's last separating face, 0 for none, 1 + k for a's face k, 1 +
-/// kMaxPolygonVertices + k for b's. It is tried first and updated: a pair that stays apart is
-/// then most often rejected by one face. Any face that separates means no contact, so the answer
-/// is the same with or without it.
+/// axis (may be null): the pair's hint from its last call, updated. 0: none. 1 + k: a's face k
+/// separated them, 1 + kMaxPolygonVertices + k: b's face k; it is tried first, so a pair that
+/// stays apart is most often rejected by one face. 1 + 2 kMaxPolygonVertices + k_a +
+/// kMaxPolygonVertices k_b: they touched, with a's face k_a and b's face k_b the best; the two
+/// searches start there (a touching pair's best faces mostly stay), which saves the search for
+/// the face to start from. Any face that separates means no contact, and where a search starts
+/// does not change its answer, so the answer is the same with or without a hint.
 ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis = nullptr);
 
 } // namespace oh

@@ -1,7 +1,8 @@
 // collidePolygons (adapters/polygon_clip.h), the polygon-polygon contact in double, against
 // closed forms: squares face on face (two points), a corner into a face (one point, either body's
-// face the reference), touching, apart; feature keys kept while the pair slides. The two speed-ups
-// (the cached separating face, the inradius bound) must never change an answer.
+// face the reference), touching, apart; feature keys kept while the pair slides. The speed-ups (the
+// cached separating face, a touching pair's start faces, the inradius bound) must never change an
+// answer.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -167,7 +168,7 @@ bool sameManifold(const ManifoldContact& a, const ManifoldContact& b)
 
 } // namespace
 
-TEST_CASE("collidePolygons: the cached separating face and the inradius bound change no answer")
+TEST_CASE("collidePolygons: the cached separating face, the start faces and the inradius bound change no answer")
 {
     // Random rectangle pairs (aspect 1 to 4) from deep overlap to well apart, every angle; each
     // answer compared bit for bit with the plain search (no cache, no inradius).
@@ -181,12 +182,15 @@ TEST_CASE("collidePolygons: the cached separating face and the inradius bound ch
         const ManifoldContact plain = collidePolygons(a.outline(false), b.outline(false), kTol);
         const ManifoldContact bounded = collidePolygons(a.outline(true), b.outline(true), kTol);
         CHECK(sameManifold(plain, bounded));
-        // Every cache value, stale or nonsense, gives the plain answer; one that separates is kept.
-        for (int axis = 0; axis <= 17; axis += 1) {
-            uint8_t cache = uint8_t(axis == 17 ? 200 : axis);
+        // Every cache value, stale or nonsense, gives the plain answer: none, a separating face
+        // (1 to 16), a touching pair's two start faces (17 to 80), and out of range. A face that
+        // separates is kept, and a pair that touches keeps its faces.
+        for (int axis = 0; axis <= 81; axis += 1) {
+            uint8_t cache = uint8_t(axis == 81 ? 255 : axis);
             const ManifoldContact m = collidePolygons(a.outline(true), b.outline(true), kTol, &cache);
             if (!sameManifold(plain, m)) FAIL_CHECK("pair ", k, " cache ", axis);
-            CHECK((cache != 0) == (plain.count == 0));
+            CHECK((cache >= 1 && cache <= 2 * kMaxPolygonVertices) == (plain.count == 0));
+            CHECK((cache > 2 * kMaxPolygonVertices) == (plain.count > 0));
         }
         (plain.count > 0 ? touching : apart) += 1;
         uint8_t cache = 0;
