@@ -1,11 +1,13 @@
 #pragma once
 // Two doubles side by side, by GCC's and Clang's vector extension (SSE2 on x86-64, NEON on
 // arm64): the polygon poses and separations read two vertices or faces at a time.
+#include <cstdint>
 #include <cstring>
 
 namespace oh {
 
 using Double2 = double __attribute__((vector_size(16)));
+using UInt2 = uint64_t __attribute__((vector_size(16)));  ///< a Double2's bits, lane by lane
 
 inline Double2 broadcast2(double x) { return Double2{x, x}; }
 

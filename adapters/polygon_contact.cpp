@@ -182,13 +182,20 @@ Box2dPolygons::~Box2dPolygons() = default;
 
 void Box2dPolygons::turn(const Particles& p, size_t begin, size_t end)
 {
-    // The sines and cosines of a batch first, in a loop of their own: side by side they cost a
-    // quarter of one at a time (sin_cos.h). A disc's too: no branch in that loop.
+    // The sines and cosines of a batch first, in a loop of their own, two angles at a time: side
+    // by side they cost a quarter of one at a time (sin_cos.h), and a pair in one register about
+    // half again. A disc's too: no branch in that loop.
     constexpr size_t kBatch = 64;
     double sines[kBatch], cosines[kBatch];
     for (size_t b = begin; b < end; b += kBatch) {
         const size_t e = std::min(end, b + kBatch);
-        for (size_t i = b; i < e; ++i) sinCos(p.angle[i], sines[i - b], cosines[i - b]);
+        size_t i = b;
+        for (; i + 1 < e; i += 2) {
+            Double2 s, c;
+            sinCos2(load2(&p.angle[i]), s, c);
+            store2(sines + (i - b), s), store2(cosines + (i - b), c);
+        }
+        if (i < e) sinCos(p.angle[i], sines[i - b], cosines[i - b]);
         for (size_t i = b; i < e; ++i) {
             if (!p.isDisc(i)) {
                 turnOne(p, i, sines[i - b], cosines[i - b]);
