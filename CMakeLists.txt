@@ -32,6 +32,27 @@ if(NOT OREHOLD_SANITIZE AND NOT OREHOLD_FUZZ AND CMAKE_BUILD_TYPE MATCHES "^(Rel
     message(STATUS "No link-time optimisation: ${orehold_ipo_why}")
   endif()
 endif()
+# Profile-guided optimisation, in two builds of the same build directory (tools/setup): "generate"
+# instruments the code, and its training runs (tools/pgo-train) write the profile to
+# OREHOLD_PGO_DIR; "use" builds with that profile. The profile decides only layout, inlining and
+# which branches come first: no floating-point result changes (-ffp-contract=off, no fast-math),
+# so the numbers are bit for bit those of a build without it. Code the training never ran is
+# optimised as without a profile (-fprofile-partial-training), not as cold.
+set(OREHOLD_PGO "" CACHE STRING "Profile-guided optimisation: empty (none), generate or use")
+set(OREHOLD_PGO_DIR "${CMAKE_BINARY_DIR}/pgo" CACHE PATH "Where the training runs write the profile")
+if(OREHOLD_PGO STREQUAL "generate")
+  add_compile_options(-fprofile-generate -fprofile-update=single "-fprofile-dir=${OREHOLD_PGO_DIR}")
+  add_link_options(-fprofile-generate)
+elseif(OREHOLD_PGO STREQUAL "use")
+  # A source edited since the training gives a warning for its functions, not an error.
+  add_compile_options(-fprofile-use -fprofile-partial-training "-fprofile-dir=${OREHOLD_PGO_DIR}" -Wno-missing-profile
+                      -Wno-error=coverage-mismatch)
+elseif(NOT OREHOLD_PGO STREQUAL "")
+  message(FATAL_ERROR "OREHOLD_PGO is '${OREHOLD_PGO}': allowed are empty (none), generate and use")
+endif()
+if(OREHOLD_PGO AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  message(FATAL_ERROR "OREHOLD_PGO needs GCC (its -fprofile-* options); the compiler is ${CMAKE_CXX_COMPILER_ID}")
+endif()
 if(OREHOLD_SANITIZE)
   # Any report ends the process, so that the test that triggered it fails.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
