@@ -45,7 +45,8 @@ if(OREHOLD_PGO STREQUAL "generate")
   add_link_options(-fprofile-generate)
 elseif(OREHOLD_PGO STREQUAL "use")
   # A source edited since the training gives a warning for its functions, not an error.
-  add_compile_options(-fprofile-use -fprofile-partial-training "-fprofile-dir=${OREHOLD_PGO_DIR}" -Wno-missing-profile
+  # -fprofile-correction: a two-thread training run's counters race (-fprofile-update=single).
+  add_compile_options(-fprofile-use -fprofile-partial-training -fprofile-correction "-fprofile-dir=${OREHOLD_PGO_DIR}" -Wno-missing-profile
                       -Wno-error=coverage-mismatch)
 elseif(NOT OREHOLD_PGO STREQUAL "")
   message(FATAL_ERROR "OREHOLD_PGO is '${OREHOLD_PGO}': allowed are empty (none), generate and use")
