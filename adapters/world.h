@@ -199,6 +199,15 @@ private:
     const PairLaw& pairLaw(const Contact& c, bool wall) const { return wall ? law_.pairs.pw[c.pair] : law_.pairs.pp[c.pair]; }
     /// The energy contact c's springs held when it parted (0 if it was not touching).
     double partingEnergy(const Contact& c, size_t u) const;
+    /// The energy of contact c's springs whose feature its new manifold (the `count` rows from
+    /// `rows`) no longer has: such a point's spring goes (a new feature starts unloaded,
+    /// writeRow), so its energy is booked to the slider, as at a parting.
+    double lostSpringEnergy(const Contact& c, bool wall, const ContactPointRow* rows, int count) const;
+    /// Whether contact c is of two discs or of a disc and a wall (one point, and rolling resistance).
+    bool discContact(const Contact& c, bool wall) const { return p_.isDisc(wall ? c.i : c.j) && (wall || p_.isDisc(c.i)); }
+    /// The tangential spring of one of contact c's points, N/m: a polygon's point carries half
+    /// the pair's (world_contacts.cpp).
+    double pointTangentialStiffness(const Contact& c, bool wall) const;
     /// Records an overlap beyond the limit, for the report after the pass.
     void blowUp(BlowUp& out, const Contact& c, int first, int second, double overlap, double r_min) const;
     /// energy (null: not kept): each point's energy terms.

@@ -283,6 +283,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             c.sliding = false;
             centre = Vec2::Zero();
             contact_energy = ContactEnergy{};
+            if constexpr (kEnergy) contact_energy.sliding = lostSpringEnergy(c, wall, rows + q, r.count);
         }
         if constexpr (kEnergy) {
             if (!c.touching) {

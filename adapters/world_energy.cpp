@@ -45,24 +45,39 @@ void World::accountCap()
     energy_.rotation_cap += loss;
 }
 
+double World::pointTangentialStiffness(const Contact& c, bool wall) const
+{
+    const PairLaw& pl = pairLaw(c, wall);
+    return (discContact(c, wall) ? 1.0 : 0.5) * pl.kappa * pl.k_n;
+}
+
 double World::partingEnergy(const Contact& c, size_t u) const
 {
     // The Hertz/Mindlin springs stiffen with the contact radius, which is zero at parting.
     if (!c.touching || law_.normal == NormalModel::hertz) return 0.0;
     const bool wall = u >= contacts_.particle.size();
-    const PairLaw& pl = pairLaw(c, wall);
-    // Two discs, or a disc and a wall: one point. Any polygon: each point of its manifold carries
-    // half the pair's springs, with one point as with two (world_contacts.cpp).
-    const bool rolls = p_.isDisc(wall ? c.i : c.j) && (wall || p_.isDisc(c.i));
-    const double k_t = (rolls ? 1.0 : 0.5) * pl.kappa * pl.k_n;
+    const double k_t = pointTangentialStiffness(c, wall);
     double e = 0.0;
     for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
     // The rolling spring: discs only (a polygon's xi[1] is its second point's spring, counted above).
+    const bool rolls = discContact(c, wall);
     if (law_.rolling == RollingModel::epsd && rolls) {
         const double k_r = rollingParams(c, wall ? -1 : c.i, wall ? c.i : c.j, 0.0).k_r;
         e += 0.5 * k_r * c.theta_r() * c.theta_r();
     }
     return e;
+}
+
+double World::lostSpringEnergy(const Contact& c, bool wall, const ContactPointRow* rows, int count) const
+{
+    // Discs and spheres keep their one feature; Hertz acts on spheres only.
+    double sum = 0.0;
+    for (int q = 0; q < c.points; ++q) {
+        bool kept = false;
+        for (int k = 0; k < count; ++k) kept |= rows[k].feature == c.feature[q];
+        if (!kept) sum += c.xi[q] * c.xi[q];
+    }
+    return sum == 0.0 ? 0.0 : 0.5 * pointTangentialStiffness(c, wall) * sum;
 }
 
 double World::particleKinetic(size_t i) const
