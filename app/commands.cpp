@@ -66,6 +66,9 @@ int runCommand(const RunArgs& a)
 int resumeCommand(const std::string& dir, bool quiet, int threads)
 {
     const std::string file = (std::filesystem::path(dir) / "scenario.toml").string();
+    // A run killed between making its folder and copying its scenario there left the folder only.
+    if (!std::filesystem::exists(file))
+        throw InputError(fmt::format("{}: no checkpoint to resume from (no scenario.toml: the run stopped before it began)", dir));
     RunOptions opt;
     opt.out_dir = dir;
     opt.stop = &g_stop;

@@ -69,6 +69,11 @@ printf 'X' | dd of="$work/run/checkpoint.bin" bs=1 seek=100 conv=notrunc status=
 [ $rc -eq 2 ] || fail "corrupt checkpoint: resume exited $rc, expected 2"
 grep -q "checkpoint.bin: corrupt checkpoint (checksum mismatch); not loaded" "$work/corrupt.txt" || fail "corrupt-checkpoint message: $(cat "$work/corrupt.txt")"
 cp "$work/good.bin" "$work/run/checkpoint.bin"
+# A folder the run made but was killed before it copied the scenario there (kill_test.sh's
+# shortest kills): no checkpoint, said so.
+mkdir "$work/bare"
+"$bin" resume "$work/bare" --quiet 2> "$work/bare.txt"; rc=$?
+[ $rc -eq 2 ] && grep -qF "$work/bare: no checkpoint to resume from (no scenario.toml" "$work/bare.txt" || fail "bare folder: resume exited $rc: $(cat "$work/bare.txt")"
 # The folder moved, and named by a relative path where the run had an absolute one: it resumes.
 mv "$work/run" "$work/moved" && mkdir "$work/run" && mv "$work/moved" "$work/run/moved"
 (cd "$work/run" && "$bin" resume moved --quiet) || fail "resume of the moved folder by a relative path exited $?"
