@@ -226,3 +226,47 @@ TEST_CASE("collidePolygons: a short edge beside the face, nearly collinear with 
     CHECK((m.point[left] - Vec2(-3e-3, top - 0.5 * d)).norm() < 1e-15);
     CHECK((m.point[right] - Vec2(h, top - 0.5 * m.overlap[right])).norm() < 1e-15);
 }
+
+TEST_CASE("incidentEdge: whatever the guess, the first face most against the normal, exact ties included")
+{
+    // The plain search, as Box2D's: the lowest index of the least n . n_i.
+    const auto reference = [](const ConvexOutline& inc, const Vec2& n) {
+        int first = 0;
+        for (int i = 1; i < inc.count; ++i)
+            if (n.dot(inc.n(i)) < n.dot(inc.n(first))) first = i;
+        return first;
+    };
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    for (int k = 0; k < 2000; ++k) {
+        // A regular polygon of 3 to 8 faces at any angle (faces' normals only: incidentEdge reads no more).
+        const int count = 3 + k % 6;
+        const double turn = 2 * M_PI * u(rng), along = 2 * M_PI * u(rng);
+        Vec2 v[kMaxPolygonVertices], n[kMaxPolygonVertices];
+        for (int i = 0; i < count; ++i) {
+            const double a = turn + 2 * M_PI * (i + 0.5) / count;
+            v[i] = Vec2(std::cos(a), std::sin(a)), n[i] = v[i];
+        }
+        const Coordinates c(count, v, n);
+        const Vec2 normal(std::cos(along), std::sin(along));
+        const int want = reference(c.outline(Vec2::Zero()), normal);
+        for (int guess = 0; guess < count; ++guess) {
+            const int got = incidentEdge(c.outline(Vec2::Zero()), normal, guess);
+            if (got != want) FAIL_CHECK("polygon ", k, " guess ", guess, ": ", got, " for ", want);
+            ++checked;
+        }
+    }
+    CHECK(checked > 10000);
+    // A square turned by 45 deg, its normals' components all +-sqrt(1/2): against (0, 1) and
+    // (1, 0) two faces tie exactly, and the lower index is the answer from either guess.
+    const double s = std::sqrt(0.5);
+    const Vec2 n[4] = {{s, -s}, {s, s}, {-s, s}, {-s, -s}};
+    const Coordinates square(4, n, n);
+    for (int guess = 0; guess < 4; ++guess) {
+        CAPTURE(guess);
+        CHECK(incidentEdge(square.outline(Vec2::Zero()), Vec2(0, 1), guess) == 0);   // faces 0 and 3 tie
+        CHECK(incidentEdge(square.outline(Vec2::Zero()), Vec2(1, 0), guess) == 2);   // faces 2 and 3
+        CHECK(incidentEdge(square.outline(Vec2::Zero()), Vec2(-1, 0), guess) == 0);  // faces 0 and 1
+    }
+}
