@@ -162,7 +162,14 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
         const ConvexOutline& inc = f ? a : b;
         const int face = f ? face_b : face_a;
         const auto against = [&](int i) { return ref.nx[face] * inc.nx[i] + ref.ny[face] * inc.ny[i]; };
-        const int i1 = incidentEdge(inc, ref.n(face), f ? face_a : face_b);
+        int i1 = 0;
+        double most = against(0);
+        for (int i = 1; i < inc.count; ++i) {
+            const double d = against(i);
+            const bool lower = d < most;  // selects, as in maxSeparation
+            most = lower ? d : most;
+            i1 = lower ? i : i1;
+        }
         const int prev = i1 > 0 ? i1 - 1 : inc.count - 1, next = i1 + 1 < inc.count ? i1 + 1 : 0;
         const bool prev_first = against(prev) <= against(next);
         for (const int edge : {i1, prev_first ? prev : next, prev_first ? next : prev})

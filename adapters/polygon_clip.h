@@ -36,30 +36,4 @@ struct ConvexOutline {
 /// does not change its answer, so the answer is the same with or without a hint.
 ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis = nullptr);
 
-/// Box2D's incident edge: the face of inc whose normal is most against unit normal n (the
-/// reference face's), the first on a tie. `guess` (one of inc's faces: collidePolygons passes
-/// inc's own best face, which most often is it) is checked against every face at once, each
-/// compare on its own, and the faces are searched in order only when it is beaten: the search's
-/// chain of selects, one face after another, cost more. The guess never changes the answer.
-inline int incidentEdge(const ConvexOutline& inc, const Vec2& n, int guess)
-{
-    const auto against = [&](int i) { return n.x() * inc.nx[i] + n.y() * inc.ny[i]; };
-    const double at_guess = against(guess);
-    bool beaten = false;
-    for (int i = 0; i < inc.count; ++i) {
-        const double d = against(i);
-        beaten |= d < at_guess || (d == at_guess && i < guess);
-    }
-    if (!beaten) return guess;
-    int first = 0;
-    double most = against(0);
-    for (int i = 1; i < inc.count; ++i) {
-        const double d = against(i);
-        const bool lower = d < most;  // selects, as in maxSeparation
-        most = lower ? d : most;
-        first = lower ? i : first;
-    }
-    return first;
-}
-
 } // namespace oh
