@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "packing.h"
+#include "polygon_shape.h"
 #include "world.h"
 
 namespace oh::test {
@@ -46,6 +48,22 @@ inline World polygonOverFloor(const WorldDef& def, const PolygonShape& s, double
     p.vel[0] = v;
     std::vector<WallDef> walls = {{"floor", Vec2(-1.0, 0.0), Vec2(20.0, 0.0), {}}};
     return World(def, std::move(p), std::move(walls));
+}
+
+/// 40 hexagons, each turned at random (seed), on the lattice sites of a 0.06 x 0.12 m box (its
+/// walls: boxWalls(0.06, 0.12, false)), 3000 kg/m3: a small bed that falls and settles.
+inline Particles hexagonLattice(uint64_t seed)
+{
+    LatticeFillDef fill;
+    fill.x_max_m = 0.06;
+    fill.y_max_m = 0.12;
+    fill.count = 40;
+    const Particles sites = latticeFill(fill, SizeDistributionDef{});
+    Particles p;
+    Rng rng(seed);
+    for (size_t i = 0; i < sites.size(); ++i)
+        p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * kPi * rng.uniform()), 3000);
+    return p;
 }
 
 } // namespace oh::test

@@ -212,21 +212,12 @@ TEST_CASE("energy: a settling packing of hexagons closes its balance within 1 %,
     // loses takes its spring with it: both the parted contacts' and the lost points' springs'
     // energy must be booked (World::partingEnergy, World::lostSpringEnergy). The dashpot-loaded
     // springs of spring + dashpot once left 2 % of the work unbooked.
-    LatticeFillDef fill;
-    fill.x_max_m = 0.06;
-    fill.y_max_m = 0.12;
-    fill.count = 40;
-    const Particles sites = latticeFill(fill, SizeDistributionDef{});
     for (const std::string reset : {"spring", "spring_dashpot"}) {
         CAPTURE(reset);
-        Particles p;
-        Rng rng(5);
-        for (size_t i = 0; i < sites.size(); ++i)
-            p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
         WorldDef def = balanced();
         def.contact.slip_reset = reset;
         def.time_step_s = 2e-6;
-        World w(def, std::move(p), boxWalls(0.06, 0.12, false));
+        World w(def, hexagonLattice(5), boxWalls(0.06, 0.12, false));
         w.advanceTo(0.15);
         const EnergyBalance& b = w.energyBalance();
         INFO("gravity " << b.gravity << " sliding " << b.contacts.sliding << " residual " << residual(w));

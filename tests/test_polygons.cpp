@@ -272,15 +272,7 @@ TEST_CASE("rolling resistance leaves polygons alone: hexagons fall the same with
 {
     // Rolling acts between discs and between a disc and a wall; a polygon contact's second
     // slot is its second point's spring, never a rolling spring (Contact::theta_r()).
-    LatticeFillDef fill;
-    fill.x_max_m = 0.06;
-    fill.y_max_m = 0.12;
-    fill.count = 40;
-    const Particles sites = latticeFill(fill, SizeDistributionDef{});
-    Particles p;
-    Rng rng(3);
-    for (size_t i = 0; i < sites.size(); ++i)
-        p.addPolygon(sites.pos[i], regularPolygon(6, sites.radius[i], 2 * M_PI * rng.uniform()), 3000);
+    const Particles p = hexagonLattice(3);
     const auto run = [&](const char* rolling) {
         WorldDef def;
         def.contact.rolling = rolling;
