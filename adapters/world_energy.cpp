@@ -56,9 +56,7 @@ double World::partingEnergy(const Contact& c, size_t u) const
     // The Hertz/Mindlin springs stiffen with the contact radius, which is zero at parting.
     if (!c.touching || law_.normal == NormalModel::hertz) return 0.0;
     const bool wall = u >= contacts_.particle.size();
-    const double k_t = pointTangentialStiffness(c, wall);
-    double e = 0.0;
-    for (int q = 0; q < c.points; ++q) e += 0.5 * k_t * c.xi[q] * c.xi[q];
+    double e = lostSpringEnergy(c, wall, nullptr, 0);  // every point's spring goes
     // The rolling spring: discs only (a polygon's xi[1] is its second point's spring, counted above).
     const bool rolls = discContact(c, wall);
     if (law_.rolling == RollingModel::epsd && rolls) {
