@@ -22,7 +22,7 @@ find_package(OpenMP REQUIRED)
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 # Link-time optimisation in optimised builds without instrumentation: the contact stage's
 # functions sit in several files (polygon pairs: world_contacts, polygon_contact, polygon_clip),
-# and inlined across them the polygon beds ran 3 to 6 % faster (README "Speed"), bit for bit the same.
+# and inlined across them the polygon beds ran 3 to 6 % faster (report/speed-log.md), bit for bit the same.
 if(NOT OREHOLD_SANITIZE AND NOT OREHOLD_FUZZ AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   include(CheckIPOSupported)
   check_ipo_supported(RESULT orehold_ipo OUTPUT orehold_ipo_why LANGUAGES CXX)

@@ -38,7 +38,7 @@ static_assert(sizeof(Contact) == 56, "Contact has padding");
 
 /// A particle-wall contact also keeps where and along what it pushed, for the wall sensors and
 /// the output. A particle pair does not: nothing reads it, and at a million discs the two
-/// vectors were 85 of the 556 bytes a particle (README "Speed").
+/// vectors were 85 of the 556 bytes a particle (report/speed-log.md).
 struct WallContact : Contact {
     uint64_t zero = 0;          ///< where padding would be (Vec2 is 16-byte aligned), held at 0: checkpoints write bytes
     Vec2 normal = Vec2::Zero(); ///< from the wall towards the particle

@@ -2,7 +2,7 @@
 // Convex polygon against convex polygon in double: Box2D 2.4.1's b2CollidePolygons method
 // (separating axes, a reference face, the incident edge clipped to the reference face's sides),
 // done here directly on the turned vertices. Before, Box2D found the features in float and they
-// were redone in double; the profile (README "Speed") spent more time on that round trip than
+// were redone in double; the profile (report/speed-log.md) spent more time on that round trip than
 // on the collision itself.
 #include "polygon_contact.h"
 

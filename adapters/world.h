@@ -319,7 +319,7 @@ private:
     int threads_ = 1;
     /// Below this much work a step stays on one thread even when threads > 1, in discs (a polygon
     /// counts kPolygonWork): a team's start and barriers cost about what a one-thread step of 2100
-    /// discs or 350 polygons earns back (2 cores, README "Speed"); on a busy machine, far more.
+    /// discs or 350 polygons earns back (2 cores, report/speed-log.md); on a busy machine, far more.
     static constexpr size_t kParallelWork = 2500;
     static constexpr size_t kPolygonWork = 6;  ///< a polygon's step against a disc's, packed (1/0.17)
     size_t polygons_now_ = 0;  ///< polygons among the particles (rebuildPairs)

@@ -1,4 +1,4 @@
-// The pair lists' memory (README.md, "Speed"): a list that grows takes a quarter of headroom,
+// The pair lists' memory (report/speed-log.md): a list that grows takes a quarter of headroom,
 // not std::vector's doubling, and the new pairs are merged in without a second copy of the list.
 // At 1M discs the lists are the largest item (2.5 pairs of 112 bytes per disc).
 #include <vector>

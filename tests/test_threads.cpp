@@ -91,7 +91,7 @@ TEST_CASE("one, two and three threads give the same run bit for bit")
 
 TEST_CASE("threads: a step goes on the threads from 2500 discs' work, a polygon counting 6")
 {
-    // A team's barriers cost about a one-thread step of 2100 discs on 2 cores (README, Speed).
+    // A team's barriers cost about a one-thread step of 2100 discs on 2 cores (report/speed-log.md).
     const auto stageThreads = [](int discs, int hexagons) {
         Particles p;
         for (int k = 0; k < discs + hexagons; ++k) {

@@ -20,7 +20,7 @@ constexpr double kTypicalDischargedFraction = 0.6;
 /// A settled bed costs this much more per particle-step than the calibration's loose lattice (its
 /// contacts), discs and polygons apart: a polygon's contact is a manifold, several times a disc's.
 /// Each is the factor before times the median actual/forecast of tools/forecast_check.py's table
-/// (README "Run-time forecast against the run"): from 2 for both at b4a0233 (0.73 over the 19 disc
+/// (README "Run-time forecast against the run", report/forecast-log.md): from 2 for both at b4a0233 (0.73 over the 19 disc
 /// scenarios, 2.93 over the 3 polygon ones) to 1.5 and 6; then at 1f81611, after the disc path
 /// got faster than the polygon one, 1.19 and 1.21 (quiet 2-core machine) to 1.8 and 7.3; then
 /// at 27a61f8, after the polygon pairs got 1.3 times faster, polygons alone by 0.54 to 3.9; then
