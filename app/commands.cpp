@@ -40,7 +40,7 @@ int runCommand(const RunArgs& a)
     // Validates, with messages naming the user's file; the limits are checked before anything is written.
     const Preflight pre = preflight(loadScenario(a.file, sets, &resolved), a.max_time_s);
     RunOptions opt;
-    opt.forecast_s = pre.forecast.wall_s;
+    opt.forecast = {pre.forecast.wall_s, pre.forecast.wall_longest_s};
     opt.out_dir = a.out_dir.empty() ? (std::filesystem::path("runs") / std::filesystem::path(a.file).stem()).string() : a.out_dir;
     opt.stop = &g_stop;
     if (a.stop_at_s >= 0) opt.stop_at_s = a.stop_at_s;

@@ -10,6 +10,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$bin" check "$src/scenarios/tutorial/small_box.toml" > "$work/check.txt" || fail "check exited $?"
 grep -q "critical_time_step_s" "$work/check.txt" || fail "check printed no critical time step"
 grep -Eq "^  forecast_wall_s +[0-9.e+-]+$" "$work/check.txt" || fail "check printed no forecast"
+grep -Eq "^  forecast_wall_longest_s +[0-9.e+-]+$" "$work/check.txt" || fail "check printed no longest forecast"
 # Limits up front: a forecast over --max-time, frames over output.max_disk_mb: exit 2 with the
 # estimate and the limit, before anything is written.
 "$bin" run "$src/scenarios/tutorial/small_box.toml" --max-time 0.001 --out "$work/refused" --quiet 2> "$work/maxtime.txt"; rc=$?
@@ -97,6 +98,7 @@ assert b["box2d"] == "2.4.1" and b["cores"] >= 1 and "-ffp-contract=off" in b["f
 assert b["command_line"][1:] == ["resume", "moved", "--quiet"], b["command_line"]
 r = json.load(open(sys.argv[1]))["run_time"]  # the fresh run's forecast, kept through the resume
 assert r["forecast_s"] > 0 and r["actual_s"] > 0 and abs(r["ratio"] - r["actual_s"] / r["forecast_s"]) < 1e-12, r
+assert r["forecast_longest_s"] > r["forecast_s"], r  # small_box: settle_max 1 s against the 0.25 s expected
 PY
 
 "$bin" run "$src/scenarios/tutorial/small_box.toml" --serve 70000 --out "$work/serve" --quiet 2> "$work/serve.txt"; rc=$?

@@ -59,6 +59,10 @@ TEST_CASE("forecast: a lattice fill settles, runs on, and measures, all with eve
     const double steps = (settle + 0.5 + 0.2) / dt * 1000;
     CHECK(f.particle_steps == doctest::Approx(steps).epsilon(1e-12));
     CHECK(f.wall_s == doctest::Approx(steps * kPackedCostFactorDiscs / rate + 1000 * 2e-5).epsilon(1e-12));
+    // The longest: the settle phase to settle_max, at the same rate and start-up.
+    const double longest_steps = (s.procedure.settle_max_s + 0.5 + 0.2) / dt * 1000;
+    REQUIRE(s.procedure.settle_max_s > settle);
+    CHECK(f.wall_longest_s == doctest::Approx(longest_steps * kPackedCostFactorDiscs / rate + 1000 * 2e-5).epsilon(1e-12));
     // Polygons cost their own factor, a mixture its share of each.
     s.shapes.shape = ShapeKind::polygon;
     CHECK(forecastRun(s, 1000, dt, rate, 0).wall_s == doctest::Approx(steps * kPackedCostFactorPolygons / rate).epsilon(1e-12));
@@ -81,6 +85,11 @@ TEST_CASE("forecast: layers settle one after the other with a growing count; a t
     const double settle = expectedSettleS(s.procedure);
     // 200 + 400 + 600 + 800 = 2.5 x 800 per settle.
     CHECK(forecastParticleSteps(ph, 1e-4) == doctest::Approx((2.5 * 800 * settle + 4.5 * 800) / 1e-4).epsilon(1e-12));
+    // Every layer to settle_max: the longest the procedure can take (simulatedAtMostS, window 0).
+    const std::vector<ForecastPhase> longest = forecastPhases(s, 800, s.procedure.settle_max_s);
+    double simulated = 0;
+    for (const ForecastPhase& p : longest) simulated += p.simulated_s;
+    CHECK(simulated == doctest::Approx(simulatedAtMostS(s, 800)).epsilon(1e-12));
 }
 
 TEST_CASE("forecast: a pour brings half its particles on average; a discharge into a sink thins the rest")

@@ -2,7 +2,8 @@
 """The run-time forecast against the actual run, for every shipped scenario (issue 11): runs
 `orehold check` (the forecast, from its calibration on this machine) and then `orehold run
 --threads 1` (the forecast is a one-thread one) on each of scenarios/**/*.toml, and prints a
-Markdown table: the forecasts of check and of the run (each calibrates), the time loop's wall time (summary.json run_time.actual_s), its CPU
+Markdown table: the forecasts of check and of the run (each calibrates), the run's longest (every settle
+phase to settle_max), the time loop's wall time (summary.json run_time.actual_s), its CPU
 time, the process's wall time, and actual/forecast; then each settle phase's simulated length,
 actual against forecast (the run's series.csv against check's phases), and their median ratio:
 the settle model's own error, apart from the rate's. Long scenarios run shortened by the --set
@@ -85,7 +86,7 @@ def main():
     only = set(filter(None, a.only.split(",")))
     files = sorted(p for p in (ROOT / "scenarios").rglob("*.toml") if not only or p.stem in only)
     work = pathlib.Path(a.keep or tempfile.mkdtemp(prefix="forecast_check_"))
-    rows, outside, phase_ratios = [], [], []
+    rows, outside, over_longest, phase_ratios = [], [], [], []
     try:
         for f in files:
             sets = SHORTEN.get(f.stem, [])
@@ -116,28 +117,32 @@ def main():
             forecast = rt["forecast_s"]  # the run's own calibration; check's is printed beside it
             ratio = rt["actual_s"] / forecast
             rows.append((f.relative_to(ROOT / "scenarios"), " ".join(sets), summary["derived"]["particles"], checked,
-                         forecast, rt["actual_s"], rt["cpu_s"], process_s, ratio, settle_share,
+                         forecast, rt["forecast_longest_s"], rt["actual_s"], rt["cpu_s"], process_s, ratio, settle_share,
                          " ".join(f"{a:.2g}/{f:.2g}" for a, f in settles) or "-"))
             if not 0.5 <= ratio <= 2.0:
                 outside.append(str(f.relative_to(ROOT)))
+            if rt["actual_s"] > rt["forecast_longest_s"]:  # slower than every settle phase to settle_max: the rate missed
+                over_longest.append(str(f.relative_to(ROOT)))
             print(f"{f.stem}: forecast {forecast:.3g} s, actual {rt['actual_s']:.3g} s, ratio {ratio:.2f}", file=sys.stderr)
     finally:
         if not a.keep:
             shutil.rmtree(work, ignore_errors=True)
-    print("| scenario | shortened by | particles | check's forecast s | run's forecast s | actual s (loop, wall) | CPU s "
-          "| process s | actual/forecast | settle share of settle_max | settle phases s, actual/forecast |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| scenario | shortened by | particles | check's forecast s | run's forecast s | run's longest s | actual s (loop, wall) "
+          "| CPU s | process s | actual/forecast | settle share of settle_max | settle phases s, actual/forecast |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if len(r) == 2:
-            print(f"| {r[0]} | {r[1]} ||||||||||")
+            print(f"| {r[0]} | {r[1]} |||||||||||")
             continue
-        print(f"| {r[0]} | {r[1] or '-'} | {r[2]} | {r[3]:.3g} | {r[4]:.3g} | {r[5]:.3g} | {r[6]:.3g} | {r[7]:.3g} "
-              f"| {r[8]:.2f} | {r[9]:.2f} | {r[10]} |")
+        print(f"| {r[0]} | {r[1] or '-'} | {r[2]} | {r[3]:.3g} | {r[4]:.3g} | {r[5]:.3g} | {r[6]:.3g} | {r[7]:.3g} | {r[8]:.3g} "
+              f"| {r[9]:.2f} | {r[10]:.2f} | {r[11]} |")
     if phase_ratios:
         print(f"\nsettle phases: median actual/forecast {statistics.median(phase_ratios):.2f} over {len(phase_ratios)} "
               f"(range {min(phase_ratios):.2f} to {max(phase_ratios):.2f})")
     if outside:
         print(f"\noutside [1/2, 2]: {', '.join(outside)}")
+    if over_longest:
+        print(f"\nslower than the longest forecast (every settle phase to settle_max): {', '.join(over_longest)}")
     return 1 if outside else 0
 
 

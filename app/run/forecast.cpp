@@ -56,7 +56,11 @@ double simulatedAtMostS(const ScenarioDef& s, int n)
 
 std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n)
 {
-    const double settle = expectedSettleS(s.procedure);
+    return forecastPhases(s, n, expectedSettleS(s.procedure));
+}
+
+std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n, double settle)
+{
     std::vector<ForecastPhase> out;
     if (!s.procedure.start_from.empty()) {
         // Begins where another run's fill ended (fill_state.bin): no fill to price.
@@ -123,7 +127,9 @@ Forecast forecastRun(const ScenarioDef& s, int n, double dt_s, double particle_s
     f.phases = forecastPhases(s, n);
     f.time_step_s = dt_s;
     f.particle_steps = forecastParticleSteps(f.phases, dt_s);
-    f.wall_s = f.particle_steps * packedCostFactor(s.shapes) / particle_steps_per_s + n * startup_s;
+    const auto wall = [&](double particle_steps) { return particle_steps * packedCostFactor(s.shapes) / particle_steps_per_s + n * startup_s; };
+    f.wall_s = wall(f.particle_steps);
+    f.wall_longest_s = wall(forecastParticleSteps(forecastPhases(s, n, s.procedure.settle_max_s), dt_s));
     return f;
 }
 
@@ -134,6 +140,7 @@ nlohmann::json forecastJson(const Forecast& f, const Calibration& c)
         phases.push_back({{"phase", p.name}, {"simulated_s", p.simulated_s}, {"particles", p.particles}});
     return {
         {"forecast_wall_s", f.wall_s},
+        {"forecast_wall_longest_s", f.wall_longest_s},
         {"particle_steps", f.particle_steps},
         {"time_step_s", f.time_step_s},
         {"phases", phases},

@@ -51,6 +51,8 @@ double simulatedAtMostS(const ScenarioDef& s, int n);
 
 /// The phases of a run of s with n particles in all, in order, at their expected durations.
 std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n);
+/// The same with every settle phase lasting settle_s.
+std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n, double settle_s);
 
 /// Sum over the phases of steps times particles, at time step dt_s.
 double forecastParticleSteps(const std::vector<ForecastPhase>& phases, double dt_s);
@@ -82,6 +84,10 @@ struct Forecast {
     double time_step_s = 0;
     double particle_steps = 0;
     double wall_s = 0;  ///< particle_steps * packedCostFactor / the rate, plus every particle's start-up
+    /// The same with every settle phase running to settle_max: the longest the procedure can take
+    /// (simulatedAtMostS) at the forecast's rate. A settle phase's length is what the forecast
+    /// cannot foresee (README "Run-time forecast against the run"), so this brackets it.
+    double wall_longest_s = 0;
 };
 
 /// The forecast for n particles at time step dt_s, a wall-clock rate of particle_steps_per_s and a

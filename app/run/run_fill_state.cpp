@@ -66,7 +66,7 @@ void Runner::startFromFill()
     clock_.wall_seconds = clock_.cpu_seconds = clock_.particle_steps = 0;
     clock_.steps_run = 0;
     clock_.frames = 0;
-    clock_.forecast_s = opt_.forecast_s;
+    clock_.forecast = opt_.forecast;
     beginMain(clock_.t0_s);
     outputsDue(clock_.t0_s);  // what the filling run wrote in the step its fill ended
 }

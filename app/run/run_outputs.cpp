@@ -189,11 +189,13 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     // The forecast (run/forecast.h) against the time loop's wall clock: ratio = actual / forecast.
+    const auto orNone = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json("none"); };
     const nlohmann::json run_time = {
-        {"forecast_s", std::isfinite(clock_.forecast_s) ? nlohmann::json(clock_.forecast_s) : nlohmann::json("none")},
+        {"forecast_s", orNone(clock_.forecast.wall_s)},
+        {"forecast_longest_s", orNone(clock_.forecast.longest_s)},
         {"actual_s", clock_.wall_seconds},
         {"cpu_s", clock_.cpu_seconds},
-        {"ratio", std::isfinite(clock_.forecast_s) ? nlohmann::json(clock_.wall_seconds / clock_.forecast_s) : nlohmann::json("none")},
+        {"ratio", orNone(clock_.wall_seconds / clock_.forecast.wall_s)},
         {"peak_rss_mb", double(usage.ru_maxrss) * 1024.0 / 1e6},  // Linux: KiB; this process (a resume: since it started)
     };
     const std::vector<ExpectOutcome> expectations = checkExpectations(sc_.expect, results);

@@ -93,7 +93,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
     // A run killed while writing leaves NAME.tmp.PID beside its files: never results, so gone.
     removeTemporaries(opt_.out_dir);
     if (fresh) {
-        clock_.forecast_s = opt_.forecast_s;
+        clock_.forecast = opt_.forecast;
         std::error_code ec;
         std::filesystem::create_directories(opt_.out_dir, ec);
         if (ec) throw InputError(fmt::format("--out {}: cannot create the run folder ({})", opt_.out_dir, ec.message()));

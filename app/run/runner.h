@@ -26,6 +26,12 @@ namespace oh {
 enum class Phase : int32_t { fill = 0, main = 1, final_settle = 2, measure = 3, done = 4 };
 
 /// Everything besides the World that a checkpoint must carry. Plain data, saved as is.
+/// run/forecast.h's Forecast of the fresh run, wall-clock seconds: its wall_s and wall_longest_s.
+struct RunForecast {
+    double wall_s = NAN;
+    double longest_s = NAN;
+};
+
 struct RunClock {
     Phase phase = Phase::fill;
     int32_t layers_added = 1;
@@ -40,7 +46,7 @@ struct RunClock {
     int64_t removed_particles = 0;  ///< taken out by the sink
     double wall_seconds = 0;        ///< spent so far, across resumes
     double cpu_seconds = 0;         ///< the process's CPU time, likewise
-    double forecast_s = NAN;        ///< RunOptions::forecast_s of the fresh run
+    RunForecast forecast;           ///< RunOptions::forecast of the fresh run
     int64_t steps_run = 0;
     double particle_steps = 0;      ///< sum over steps of the particles then in the world
     PourState pour;                 ///< fill = pour
@@ -57,7 +63,7 @@ struct RunOptions {
     double stop_at_s = INFINITY;             ///< act as if stopped at this simulated time (tests)
     bool quiet = false;
     int threads = 0;                         ///< WorldDef::threads: 0 all cores; never changes the results
-    double forecast_s = NAN;                 ///< run/forecast.h's wall time, kept in summary.json beside the actual one
+    RunForecast forecast;                    ///< kept in summary.json beside the actual time
 };
 
 class Runner {
