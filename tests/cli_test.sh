@@ -11,6 +11,9 @@ fail() { echo "FAIL: $*"; exit 1; }
 grep -q "critical_time_step_s" "$work/check.txt" || fail "check printed no critical time step"
 grep -Eq "^  forecast_wall_s +[0-9.e+-]+$" "$work/check.txt" || fail "check printed no forecast"
 grep -Eq "^  forecast_wall_longest_s +[0-9.e+-]+$" "$work/check.txt" || fail "check printed no longest forecast"
+# A run's last line puts the forecast beside the wall time.
+"$bin" run "$src/scenarios/tutorial/small_box.toml" --out "$work/plain" --threads 1 > "$work/plain.txt" 2> /dev/null || fail "small box run exited $?"
+grep -Eq "s wall \(forecast [0-9.e+-]+ s, longest [0-9.e+-]+ s\)," "$work/plain.txt" || fail "the run's line has no forecast: $(cat "$work/plain.txt")"
 # Limits up front: a forecast over --max-time, frames over output.max_disk_mb: exit 2 with the
 # estimate and the limit, before anything is written.
 "$bin" run "$src/scenarios/tutorial/small_box.toml" --max-time 0.001 --out "$work/refused" --quiet 2> "$work/maxtime.txt"; rc=$?

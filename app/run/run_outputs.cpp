@@ -206,10 +206,14 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     writePageFrame(dir, w, clock_.frames); // the final state, after the periodic frames
     writeFileAtomically(inDir(dir, "run.js"), runDataJs(sc_.title, summary, series_));
     writePage();
+    // The forecast beside the wall time, so that a user sees how far it was (a resume of an old run has none).
+    const std::string forecast = std::isfinite(clock_.forecast.wall_s)
+                                     ? fmt::format(" (forecast {:.2g} s, longest {:.2g} s)", clock_.forecast.wall_s, clock_.forecast.longest_s)
+                                     : "";
     if (!opt_.quiet)
-        fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall, {:.3g} particle-steps/s; "
+        fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall{}, {:.3g} particle-steps/s; "
                    "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,
-                   clock_.wall_seconds, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
+                   clock_.wall_seconds, forecast, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
     return expectations;
 }
 
