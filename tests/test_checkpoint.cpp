@@ -15,6 +15,7 @@
 #include "run/runner.h"
 #include "scenario/scenario.h"
 #include "small_box.h"
+#include "world_state.h"
 
 using namespace oh;
 namespace fs = std::filesystem;
@@ -155,4 +156,22 @@ TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions
         ++files;
     }
     CHECK(files >= 1);
+}
+
+TEST_CASE("checkpoint: a world the sink has emptied saves, restores and steps on (a fuzzer's finding)")
+{
+    const ScenarioDef sc = loadScenario(kSmallBox, {});
+    const Particles p = scenarioParticles(sc);
+    World w(sc.world, p, containerWalls(sc));
+    for (int k = 0; k < 20; ++k) w.step();
+    w.removeParticles(std::vector<uint8_t>(w.particles().size(), 1));
+    REQUIRE(w.particles().size() == 0);
+    std::stringstream state;
+    writeWorldState(state, w);
+    World again(sc.world, p, containerWalls(sc));
+    readWorldState(state, again, "state");  // before: the time step's check read the lightest of no particles
+    CHECK(again.particles().size() == 0);
+    CHECK(again.timeStep() == w.timeStep());
+    again.step();
+    CHECK(again.time() == doctest::Approx(21 * w.timeStep()).epsilon(1e-12));
 }
