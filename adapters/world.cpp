@@ -89,9 +89,6 @@ void World::checkMaterials(const Particles& p) const
 
 void World::checkTimeStep()
 {
-    // A world the sink has emptied has no contact to be unstable: the step and its limit stand
-    // (a checkpoint of it restores so; found by fuzzing, criticalTimeStep reads a lightest particle).
-    if (p_.size() == 0) return;
     limit_ = criticalTimeStep(law_, p_, wallMaterials(walls_));
     if (dt_ > limit_.critical_s)
         throw InputError(fmt::format("time step {:.4g} s is unstable for the particles now in the "

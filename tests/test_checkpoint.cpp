@@ -158,20 +158,17 @@ TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions
     CHECK(files >= 1);
 }
 
-TEST_CASE("checkpoint: a world the sink has emptied saves, restores and steps on (a fuzzer's finding)")
+TEST_CASE("checkpoint: a state without particles is refused, as a World without them is (a fuzzer's finding)")
 {
     const ScenarioDef sc = loadScenario(kSmallBox, {});
     const Particles p = scenarioParticles(sc);
     World w(sc.world, p, containerWalls(sc));
-    for (int k = 0; k < 20; ++k) w.step();
-    w.removeParticles(std::vector<uint8_t>(w.particles().size(), 1));
+    w.removeParticles(std::vector<uint8_t>(w.particles().size(), 1));  // the runner's sink never takes the last one
     REQUIRE(w.particles().size() == 0);
     std::stringstream state;
     writeWorldState(state, w);
     World again(sc.world, p, containerWalls(sc));
-    readWorldState(state, again, "state");  // before: the time step's check read the lightest of no particles
-    CHECK(again.particles().size() == 0);
-    CHECK(again.timeStep() == w.timeStep());
-    again.step();
-    CHECK(again.time() == doctest::Approx(21 * w.timeStep()).epsilon(1e-12));
+    // Before: the time step's check read the lightest of no particles.
+    CHECK_THROWS_WITH_AS(readWorldState(state, again, "state"), "state: no particles (a World needs at least 1)", InputError);
+    CHECK(again.particles().size() == p.size());  // left as it was
 }
