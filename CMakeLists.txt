@@ -153,6 +153,7 @@ add_library(orehold_app STATIC
   app/sweep/sweep_command.cpp
   app/sweep/sweep_jobs.cpp
   app/sweep/sweep_plan.cpp
+  app/sweep/sweep_forecast.cpp
   app/sweep/sweep_table.cpp
 )
 target_include_directories(orehold_app PUBLIC app)

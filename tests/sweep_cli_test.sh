@@ -33,6 +33,7 @@ vary=(--vary 'contact.rolling_limit=0.5,2.5')
 
 "$bin" sweep "$work/tiny.toml" "${vary[@]}" --seeds 2 --jobs 2 --out "$work/sw" 2> "$work/sw1.txt"; rc=$?
 [ $rc -eq 0 ] || fail "sweep exited $rc: $(cat "$work/sw1.txt")"
+grep -Eq "4 to run, 2 at once; forecast [0-9]+:[0-9]{2} \(longest [0-9]+:[0-9]{2}\)$" "$work/sw1.txt" || fail "no sweep forecast: $(cat "$work/sw1.txt")"
 [ "$(rows "$work/sw/sweep.csv")" -eq 4 ] || fail "sweep.csv: $(cat "$work/sw/sweep.csv")"
 [ "$(grep -c ',ok,0,' "$work/sw/sweep.csv")" -eq 4 ] || fail "not 4 ok rows: $(cat "$work/sw/sweep.csv")"
 head -1 "$work/sw/sweep.csv" | grep -q '^contact.rolling_limit,seed,status,exit_code,wall_s,message,.*surface_fit.angle_deg.*,expect:particles$' \

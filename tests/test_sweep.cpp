@@ -7,6 +7,7 @@
 #include <set>
 
 #include "errors.h"
+#include "sweep/sweep_forecast.h"
 #include "sweep/sweep_jobs.h"
 #include "sweep/sweep_plan.h"
 #include "sweep/sweep_table.h"
@@ -153,4 +154,31 @@ TEST_CASE("a run folder: finished when summary.json is complete, and else the lo
     CHECK(readRunFolder(run, dir.string()).status == RunStatus::ok);
     CHECK(failureMessage("a\nb\n") == "b");
     fs::remove_all(dir);
+}
+
+TEST_CASE("the sweep's forecast: the runs' forecasts summed over the runs side by side, one calibration per combination")
+{
+    Forecast a, b, c;
+    a.wall_s = 3, a.wall_longest_s = 9;
+    b.wall_s = 5, b.wall_longest_s = 11;
+    c.wall_s = 4, c.wall_longest_s = 4;
+    const std::vector<Forecast> runs = {a, b, c};
+    // Side by side: the fewest of the jobs, the cores and the runs.
+    CHECK(sweepForecast(runs, 1, 2).wall_s == 12.0);
+    CHECK(sweepForecast(runs, 2, 2).wall_s == 6.0);
+    CHECK(sweepForecast(runs, 2, 2).longest_s == 12.0);
+    CHECK(sweepForecast(runs, 4, 2).wall_s == 6.0);   // more jobs than cores
+    CHECK(sweepForecast(runs, 8, 16).wall_s == 4.0);  // more cores than runs
+    CHECK(sweepForecast({}, 2, 2).wall_s == 0.0);
+    // Two values of the cap, two seeds each: the seeds share their values' calibration.
+    const std::vector<PlannedRun> plan = expandPlan({{"contact.rolling_limit", {"0.5", "2.5"}}}, {1, 2});
+    const SweepForecast f = forecastSweep(kSmallBox, plan, 2, 2);
+    CHECK(f.calibrations == 2);
+    CHECK(f.wall_s > 0);
+    CHECK(f.longest_s > f.wall_s);  // small_box: settle_max 1 s against the 0.25 s expected
+    CHECK(f.not_forecast == 0);
+    // A run its limits refuse is left out of the forecast and counted; the sweep runs it and records the failure.
+    const SweepForecast refused = forecastSweep(kSmallBox, expandPlan({{"output.max_disk_mb", {"0.01", "1000"}}}, {1, 2}), 1, 1);
+    CHECK(refused.not_forecast == 2);
+    CHECK(refused.wall_s > 0);
 }

@@ -11,6 +11,7 @@
 #include "errors.h"
 #include "run/progress.h"
 #include "scenario/scenario.h"
+#include "sweep/sweep_forecast.h"
 #include "sweep/sweep_jobs.h"
 #include "sweep/sweep_table.h"
 
@@ -164,17 +165,24 @@ int sweepCommand(const SweepArgs& a)
                    a.emit, todo.size(), rows.size() - todo.size(), rows.size());
         return 0;
     }
+    const double t0 = now();
     if (!a.collect) {
-        const int jobs = a.jobs > 0 ? a.jobs : std::max(1, int(std::thread::hardware_concurrency()));
+        const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+        const int jobs = a.jobs > 0 ? a.jobs : cores;
+        std::vector<PlannedRun> to_run;
+        for (size_t k : todo) to_run.push_back(rows[k].run);
+        const SweepForecast f = forecastSweep(file, to_run, jobs, cores);
+        const std::string left_out = f.not_forecast > 0 ? fmt::format("; {} not forecast: their check fails", f.not_forecast) : "";
         if (!a.quiet)
-            fmt::print(stderr, "sweep: {} runs in {}, {} finished already, {} to run, {} at once\n", rows.size(), out,
-                       rows.size() - todo.size(), todo.size(), jobs);
+            fmt::print(stderr, "sweep: {} runs in {}, {} finished already, {} to run, {} at once; forecast {} (longest {}){}\n",
+                       rows.size(), out, rows.size() - todo.size(), todo.size(), jobs, clockText(f.wall_s), clockText(f.longest_s),
+                       left_out);
         runAll(a, file, out, vary, rows, todo, jobs, int(rows.size() - todo.size()));
     }
     writeTable(out, file, vary, rows);
     const int rc = sweepExitCode(rows);
     if (!a.quiet)
-        fmt::print("sweep: {}; the table: {}/sweep.csv and sweep.json\n",
+        fmt::print("sweep ({} elapsed): {}; the table: {}/sweep.csv and sweep.json\n", clockText(now() - t0),
                    rc == 0 ? "all runs ok" : rc == 130 ? "interrupted; run the same command again to continue"
                            : rc == kExpectationFailedExit ? "some runs missed an expectation" : "some runs failed or are missing",
                    out);
