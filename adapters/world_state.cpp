@@ -110,9 +110,11 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     const double t = r.get<double>();
     const int64_t step = r.get<int64_t>();
     const uint64_t n = r.get<uint64_t>();
-    // As a World is made (and the runner's sink never takes the last one): at least one particle.
-    // Found by fuzzing: the time step's check read the lightest of none.
-    if (n == 0) throw InputError(fmt::format("{}: no particles (a World needs at least 1)", source));
+    // As a World is made (and the runner's sink never takes the last one): at least one particle,
+    // and no more than bytes left. Found by fuzzing: 0, and UINT64_MAX, which getArray reads as
+    // "any size", brought the time step's check to the lightest of none.
+    if (n == 0 || n > r.left())
+        throw InputError(fmt::format("{}: particle count {} out of range (allowed: 1 to the {} bytes left)", source, n, r.left()));
     Particles p;
     r.getArray(p.pos, n, "pos"), r.getArray(p.vel, n, "vel"), r.getArray(p.force, n, "force");
     r.getArray(p.angle, n, "angle"), r.getArray(p.omega, n, "omega"), r.getArray(p.torque, n, "torque");

@@ -169,6 +169,7 @@ TEST_CASE("checkpoint: a state without particles is refused, as a World without 
     writeWorldState(state, w);
     World again(sc.world, p, containerWalls(sc));
     // Before: the time step's check read the lightest of no particles.
-    CHECK_THROWS_WITH_AS(readWorldState(state, again, "state"), "state: no particles (a World needs at least 1)", InputError);
+    CHECK_THROWS_WITH_AS(readWorldState(state, again, "state"), doctest::Contains("state: particle count 0 out of range (allowed: 1 to the"),
+                         InputError);
     CHECK(again.particles().size() == p.size());  // left as it was
 }
