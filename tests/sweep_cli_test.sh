@@ -94,9 +94,11 @@ bash "$work/jobs.txt" || fail "the emitted commands failed"
 grep -q 'contact.friction_particle: value "95 deg" refused' "$work/bad.txt" || fail "bad --vary message: $(cat "$work/bad.txt")"
 [ -z "$(ls -A "$work/bad" 2> /dev/null)" ] || fail "a refused sweep left files"
 
-# A run that fails (a blow-up, exit 3) is recorded with its message; the other still runs.
-"$bin" sweep "$work/tiny.toml" --vary 'time_step.max_overlap=0.001,0.5' --out "$work/bu" --quiet; rc=$?
-[ $rc -eq 3 ] || fail "sweep with a blow-up exited $rc, expected 3"
+# A run that fails (a blow-up, exit 3) is recorded with its message; the other still runs. Its
+# calibration blows up too: it is left out of the forecast, not the end of the sweep.
+"$bin" sweep "$work/tiny.toml" --vary 'time_step.max_overlap=0.001,0.5' --out "$work/bu" > /dev/null 2> "$work/bu.txt"; rc=$?
+[ $rc -eq 3 ] || fail "sweep with a blow-up exited $rc, expected 3: $(cat "$work/bu.txt")"
+grep -q "; 1 not forecast: their check fails$" "$work/bu.txt" || fail "the blow-up's forecast: $(cat "$work/bu.txt")"
 grep -q '^0.001,1,failed,3,[0-9.e-]*,"run failed: blow-up at step' "$work/bu/sweep.csv" || fail "blow-up row: $(cat "$work/bu/sweep.csv")"
 grep -q '^0.5,1,ok,0,' "$work/bu/sweep.csv" || fail "the run beside the blow-up: $(cat "$work/bu/sweep.csv")"
 

@@ -206,7 +206,8 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     writePageFrame(dir, w, clock_.frames); // the final state, after the periodic frames
     writeFileAtomically(inDir(dir, "run.js"), runDataJs(sc_.title, summary, series_));
     writePage();
-    // The forecast beside the wall time, so that a user sees how far it was (a resume of an old run has none).
+    // The forecast beside the wall time, so that a user sees how far it was (none where no
+    // preflight made one: a Runner built directly, as in the tests).
     const std::string forecast = std::isfinite(clock_.forecast.wall_s)
                                      ? fmt::format(" (forecast {:.2g} s, longest {:.2g} s)", clock_.forecast.wall_s, clock_.forecast.longest_s)
                                      : "";

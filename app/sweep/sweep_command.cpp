@@ -169,14 +169,15 @@ int sweepCommand(const SweepArgs& a)
     if (!a.collect) {
         const int cores = std::max(1, int(std::thread::hardware_concurrency()));
         const int jobs = a.jobs > 0 ? a.jobs : cores;
-        std::vector<PlannedRun> to_run;
-        for (size_t k : todo) to_run.push_back(rows[k].run);
-        const SweepForecast f = forecastSweep(file, to_run, jobs, cores);
-        const std::string left_out = f.not_forecast > 0 ? fmt::format("; {} not forecast: their check fails", f.not_forecast) : "";
-        if (!a.quiet)
+        if (!a.quiet) {  // the forecast's calibrations only where it is printed
+            std::vector<PlannedRun> to_run;
+            for (size_t k : todo) to_run.push_back(rows[k].run);
+            const SweepForecast f = forecastSweep(file, to_run, jobs, cores);
+            const std::string left_out = f.not_forecast > 0 ? fmt::format("; {} not forecast: their check fails", f.not_forecast) : "";
             fmt::print(stderr, "sweep: {} runs in {}, {} finished already, {} to run, {} at once; forecast {} (longest {}){}\n",
                        rows.size(), out, rows.size() - todo.size(), todo.size(), jobs, clockText(f.wall_s), clockText(f.longest_s),
                        left_out);
+        }
         runAll(a, file, out, vary, rows, todo, jobs, int(rows.size() - todo.size()));
     }
     writeTable(out, file, vary, rows);
