@@ -25,13 +25,13 @@ namespace oh {
 
 enum class Phase : int32_t { fill = 0, main = 1, final_settle = 2, measure = 3, done = 4 };
 
-/// Everything besides the World that a checkpoint must carry. Plain data, saved as is.
 /// run/forecast.h's Forecast of the fresh run, wall-clock seconds: its wall_s and wall_longest_s.
 struct RunForecast {
     double wall_s = NAN;
     double longest_s = NAN;
 };
 
+/// Everything besides the World that a checkpoint must carry. Plain data, saved as is.
 struct RunClock {
     Phase phase = Phase::fill;
     int32_t layers_added = 1;
