@@ -128,6 +128,28 @@ bool clipIncident(const ConvexOutline& ref, const ConvexOutline& inc, int face, 
 
 } // namespace
 
+int incidentEdge(const ConvexOutline& ref, int face, const ConvexOutline& inc, int start)
+{
+    const int n = inc.count;
+    const auto against = [&](int i) { return ref.nx[face] * inc.nx[i] + ref.ny[face] * inc.ny[i]; };
+    const auto next = [n](int i) { return i + 1 < n ? i + 1 : 0; };
+    const auto prev = [n](int i) { return i > 0 ? i - 1 : n - 1; };
+    int i = start;
+    double d = against(i), d_next = against(next(i)), d_prev = against(prev(i));
+    // Strictly downhill only, so at most n - 1 steps (a NaN stops at once).
+    if (d_next < d) {
+        do i = next(i), d_prev = d, d = d_next, d_next = against(next(i));
+        while (d_next < d);
+    } else if (d_prev < d) {
+        do i = prev(i), d_next = d, d = d_prev, d_prev = against(prev(i));
+        while (d_prev < d);
+    }
+    // Two lowest side by side (a vertex square on the face): the lower index.
+    if (d_next == d && next(i) < i) return next(i);
+    if (d_prev == d && prev(i) < i) return prev(i);
+    return i;
+}
+
 ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis)
 {
     // One result, returned by every path: built in place in the caller's (no copies).
@@ -162,14 +184,8 @@ ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, 
         const ConvexOutline& inc = f ? a : b;
         const int face = f ? face_b : face_a;
         const auto against = [&](int i) { return ref.nx[face] * inc.nx[i] + ref.ny[face] * inc.ny[i]; };
-        int i1 = 0;
-        double most = against(0);
-        for (int i = 1; i < inc.count; ++i) {
-            const double d = against(i);
-            const bool lower = d < most;  // selects, as in maxSeparation
-            most = lower ? d : most;
-            i1 = lower ? i : i1;
-        }
+        // From inc's own best face: the incident edge itself face on face, or one beside it.
+        const int i1 = incidentEdge(ref, face, inc, f ? face_a : face_b);
         const int prev = i1 > 0 ? i1 - 1 : inc.count - 1, next = i1 + 1 < inc.count ? i1 + 1 : 0;
         const bool prev_first = against(prev) <= against(next);
         for (const int edge : {i1, prev_first ? prev : next, prev_first ? next : prev})

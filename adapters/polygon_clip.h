@@ -36,4 +36,10 @@ struct ConvexOutline {
 /// does not change its answer, so the answer is the same with or without a hint.
 ManifoldContact collidePolygons(const ConvexOutline& a, const ConvexOutline& b, double tol_m, uint8_t* axis = nullptr);
 
+/// The edge of inc whose normal is most against ref's face `face` (Box2D's incident edge; on a
+/// tie the lower index, as a scan in order finds it), walked to from edge `start`: a convex
+/// outline's normals turn one way round, so their projections on a direction fall to one lowest
+/// and rise again, and each step downhill is a step towards it.
+int incidentEdge(const ConvexOutline& ref, int face, const ConvexOutline& inc, int start);
+
 } // namespace oh

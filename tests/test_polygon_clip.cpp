@@ -226,3 +226,59 @@ TEST_CASE("collidePolygons: a short edge beside the face, nearly collinear with 
     CHECK((m.point[left] - Vec2(-3e-3, top - 0.5 * d)).norm() < 1e-15);
     CHECK((m.point[right] - Vec2(h, top - 0.5 * m.overlap[right])).norm() < 1e-15);
 }
+
+namespace {
+
+/// Box2D's incident edge by a scan in order: the first edge of inc whose normal is most against
+/// ref's face `face`.
+int scannedIncidentEdge(const ConvexOutline& ref, int face, const ConvexOutline& inc)
+{
+    int best = 0;
+    for (int i = 1; i < inc.count; ++i)
+        if (ref.n(face).dot(inc.n(i)) < ref.n(face).dot(inc.n(best))) best = i;
+    return best;
+}
+
+/// A random convex outline of `count` vertices on a circle of radius kSide (sorted angles).
+Coordinates randomConvex(std::mt19937_64& rng, int count)
+{
+    std::uniform_real_distribution<double> u(0.0, 2 * M_PI);
+    double angle[kMaxPolygonVertices];
+    for (int k = 0; k < count; ++k) angle[k] = u(rng);
+    std::sort(angle, angle + count);
+    Vec2 v[kMaxPolygonVertices], n[kMaxPolygonVertices];
+    for (int k = 0; k < count; ++k) v[k] = kSide * Vec2(std::cos(angle[k]), std::sin(angle[k]));
+    for (int k = 0; k < count; ++k) {
+        const Vec2 e = v[(k + 1) % count] - v[k];
+        n[k] = Vec2(e.y(), -e.x()).normalized();
+    }
+    return Coordinates(count, v, n);
+}
+
+} // namespace
+
+TEST_CASE("incidentEdge: walked to from any start, it is the scan's edge, a tie going to the lower index")
+{
+    std::mt19937_64 rng(7);
+    std::uniform_int_distribution<int> count(3, kMaxPolygonVertices);
+    for (int k = 0; k < 2000; ++k) {
+        const Coordinates ref = randomConvex(rng, count(rng)), inc = randomConvex(rng, count(rng));
+        for (int face = 0; face < ref.count; ++face)
+            for (int start = 0; start < inc.count; ++start)
+                if (incidentEdge(ref.outline(Vec2::Zero()), face, inc.outline(Vec2::Zero()), start) !=
+                    scannedIncidentEdge(ref.outline(Vec2::Zero()), face, inc.outline(Vec2::Zero())))
+                    FAIL_CHECK("pair ", k, " face ", face, " start ", start);
+    }
+    // Exact ties: a square at 0 deg against one at 45 deg (normals of equal components), each of
+    // whose faces has two edges equally against it, one pair across the wrap (3 and 0).
+    const double s = std::sqrt(0.5);
+    const Vec2 v[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};  // unused by the walk
+    const Vec2 n_axes[4] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}}, n_diagonal[4] = {{s, -s}, {s, s}, {-s, s}, {-s, -s}};
+    const Coordinates axes(4, v, n_axes), diagonal(4, v, n_diagonal);
+    const int expected[4] = {1, 2, 0, 0};  // per face of `axes`: (0, -1) meets 1 and 2 ... (-1, 0) meets 0 and 1
+    for (int face = 0; face < 4; ++face)
+        for (int start = 0; start < 4; ++start) {
+            CHECK(scannedIncidentEdge(axes.outline(Vec2::Zero()), face, diagonal.outline(Vec2::Zero())) == expected[face]);
+            CHECK(incidentEdge(axes.outline(Vec2::Zero()), face, diagonal.outline(Vec2::Zero()), start) == expected[face]);
+        }
+}
