@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <istream>
+#include <optional>
 #include <ostream>
 
 #include "errors.h"
@@ -36,12 +37,13 @@ struct Reader {
             throw InputError(fmt::format("{}: truncated state file", source));
         return v;
     }
+    /// An array of the saved length, which must be expect_size where one is given.
     template <class T>
-    void getArray(std::vector<T>& v, uint64_t expect_size, const char* what)
+    void getArray(std::vector<T>& v, std::optional<uint64_t> expect_size, const char* what)
     {
         const uint64_t n = get<uint64_t>();
-        if (expect_size != UINT64_MAX && n != expect_size)
-            throw InputError(fmt::format("{}: {} has {} entries, expected {}", source, what, n, expect_size));
+        if (expect_size && n != *expect_size)
+            throw InputError(fmt::format("{}: {} has {} entries, expected {}", source, what, n, *expect_size));
         if (n > left() / sizeof(T)) throw InputError(fmt::format("{}: truncated in {} ({} entries)", source, what, n));
         v.resize(n);
         if (!in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))))
@@ -110,9 +112,9 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     const double t = r.get<double>();
     const int64_t step = r.get<int64_t>();
     const uint64_t n = r.get<uint64_t>();
-    // As a World is made (and the runner's sink never takes the last one): at least one particle,
-    // and no more than bytes left. Found by fuzzing: 0, and UINT64_MAX, which getArray reads as
-    // "any size", brought the time step's check to the lightest of none.
+    // As a World is made (and a run stops before its sink takes the last one): at least one particle,
+    // and no more than bytes left. Found by fuzzing: 0, and UINT64_MAX, which getArray once took
+    // for "any size", brought the time step's check to the lightest of none.
     if (n == 0 || n > r.left())
         throw InputError(fmt::format("{}: particle count {} out of range (allowed: 1 to the {} bytes left)", source, n, r.left()));
     Particles p;
@@ -122,13 +124,13 @@ void readWorldState(std::istream& in, World& w, const std::string& source)
     r.getArray(p.locked, n, "locked");
     r.getArray(p.contact_count, n, "contact_count");
     r.getArray(p.shape, n, "shape");
-    r.getArray(p.shapes, UINT64_MAX, "shapes");
+    r.getArray(p.shapes, std::nullopt, "shapes");
     r.getArray(p.material, n, "material");
     checkParticles(p, source);
     std::vector<Contact> pc;
     std::vector<WallContact> wc;
-    r.getArray(pc, UINT64_MAX, "particle contacts");
-    r.getArray(wc, UINT64_MAX, "wall contacts");
+    r.getArray(pc, std::nullopt, "particle contacts");
+    r.getArray(wc, std::nullopt, "wall contacts");
     for (const Contact& c : pc)
         if (c.i < 0 || uint64_t(c.i) >= n || c.j < 0 || uint64_t(c.j) >= n)
             throw InputError(fmt::format("{}: contact with a particle out of range", source));

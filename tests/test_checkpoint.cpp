@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -158,12 +159,12 @@ TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions
     CHECK(files >= 1);
 }
 
-TEST_CASE("checkpoint: a state without particles is refused, as a World without them is (a fuzzer's finding)")
+TEST_CASE("checkpoint: a state without particles, or with more than its bytes can hold, is refused (the fuzzer's findings)")
 {
     const ScenarioDef sc = loadScenario(kSmallBox, {});
     const Particles p = scenarioParticles(sc);
     World w(sc.world, p, containerWalls(sc));
-    w.removeParticles(std::vector<uint8_t>(w.particles().size(), 1));  // the runner's sink never takes the last one
+    w.removeParticles(std::vector<uint8_t>(w.particles().size(), 1));  // a run stops before its sink takes the last one
     REQUIRE(w.particles().size() == 0);
     std::stringstream state;
     writeWorldState(state, w);
@@ -172,4 +173,14 @@ TEST_CASE("checkpoint: a state without particles is refused, as a World without 
     CHECK_THROWS_WITH_AS(readWorldState(state, again, "state"), doctest::Contains("state: particle count 0 out of range (allowed: 1 to the"),
                          InputError);
     CHECK(again.particles().size() == p.size());  // left as it was
+    // A count of UINT64_MAX in a whole state (after the magic, the time and the step count) is
+    // named as a count, before any array is read against it.
+    std::stringstream whole;
+    writeWorldState(whole, again);
+    std::string bytes = whole.str();
+    const uint64_t huge = UINT64_MAX;
+    std::memcpy(bytes.data() + 32, &huge, sizeof huge);
+    std::stringstream patched(bytes);
+    CHECK_THROWS_WITH_AS(readWorldState(patched, again, "state"), doctest::Contains("state: particle count 18446744073709551615 out of range"),
+                         InputError);
 }
