@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "errors.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
 #include "small_box.h"
@@ -86,6 +87,22 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     CHECK(!s["build"]["git_describe"].get<std::string>().empty());
     for (const auto& entry : fs::recursive_directory_iterator(dir))
         CHECK_MESSAGE(entry.path().string().find(".tmp") == std::string::npos, entry.path().string());
+}
+
+TEST_CASE("a sink that would take every particle left stops the run, saying the container has emptied")
+{
+    // The sink at 100 mm, inside the 200 mm box: it takes the lattice's lower rows at once and
+    // the rest as they fall past it, never all but some; a World of none would have no time step.
+    const fs::path dir = freshDir("orehold_run_emptied");
+    std::string message;
+    try {
+        runTo(dir, INFINITY, {"container.sink_below=\"100 mm\""});
+    } catch (const SimulationError& e) {
+        message = e.what();
+    }
+    CHECK(message.find("below sink_below (100 mm), after ") != std::string::npos);
+    CHECK(message.find("after 0 taken") == std::string::npos);
+    CHECK(message.find("the container has emptied and nothing is left to measure") != std::string::npos);
 }
 
 TEST_CASE("checkpoint and resume reach the same final state as an uninterrupted run")

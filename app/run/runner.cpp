@@ -330,7 +330,12 @@ void Runner::removeSunkParticles()
     if (!std::isfinite(sc_.container.sink_below_m)) return;
     TakenOut sunk;
     const std::vector<uint8_t> gone = centresBeyond(world_->particles(), sc_.container.sink_below_m, false, sunk);
-    if (sunk.particles == 0 || sunk.particles == world_->particles().size()) return;
+    if (sunk.particles == 0) return;
+    // Emptied: a World holds at least one particle, and a bed of none has nothing to measure.
+    if (sunk.particles == world_->particles().size())
+        throw SimulationError(fmt::format("sink at t = {:.4f} s: all {} particles left are below sink_below ({:.4g} mm), after {} "
+                                          "taken out before: the container has emptied and nothing is left to measure",
+                                          world_->time(), sunk.particles, sc_.container.sink_below_m * 1e3, clock_.removed_particles));
     if (shift_.started()) shift_.remove(gone, world_->particles().mass);
     world_->removeParticles(gone);
     clock_.removed_particles += int64_t(sunk.particles);
