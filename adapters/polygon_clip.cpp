@@ -144,7 +144,7 @@ int incidentEdge(const ConvexOutline& ref, int face, const ConvexOutline& inc, i
         do i = prev(i), d_next = d, d = d_prev, d_prev = against(prev(i));
         while (d_prev < d);
     }
-    // Two lowest side by side (a vertex square on the face): the lower index.
+    // Two lowest side by side (a vertex pointing straight at the face): the lower index.
     if (d_next == d && next(i) < i) return next(i);
     if (d_prev == d && prev(i) < i) return prev(i);
     return i;

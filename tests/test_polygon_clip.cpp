@@ -1,8 +1,8 @@
 // collidePolygons (adapters/polygon_clip.h), the polygon-polygon contact in double, against
 // closed forms: squares face on face (two points), a corner into a face (one point, either body's
 // face the reference), touching, apart; feature keys kept while the pair slides. The speed-ups (the
-// cached separating face, a touching pair's start faces, the inradius bound) must never change an
-// answer.
+// cached separating face, a touching pair's start faces, the inradius bound, the walk to the
+// incident edge) must never change an answer.
 #include <doctest/doctest.h>
 
 #include <algorithm>
