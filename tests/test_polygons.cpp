@@ -1,9 +1,11 @@
 // Polygonal particles: exact mass properties, resting and sliding on walls, tipping, momentum in
-// a collision, and a settled box carrying its weight.
+// a collision, a settled box carrying its weight, and a gas of them against a search of every pair.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "packing.h"
 #include "polygon_contact.h"
@@ -371,4 +373,47 @@ TEST_CASE("the tree boxes a polygon by its outline as turned: a candidate pair c
     }
     CHECK(seen);
     CHECK(gone);
+}
+
+TEST_CASE("a gas of spinning polygons: the world's touching pairs are exactly those a search of every pair finds")
+{
+    // Pairs come within reach, part, turn and come back, and bodies leave their boxes in the
+    // tree: each step, every pair of bodies is searched afresh from the positions the step
+    // ended with (no tree, no hint), and must touch exactly where the world's candidate pair
+    // touched (its tree, its outlines' boxes, its cached faces).
+    WorldDef def;
+    def.gravity_m_s2 = Vec2::Zero();
+    def.contact.rolling = "none";
+    Particles p;
+    Rng rng(3);
+    for (int row = 0; row < 8; ++row)
+        for (int col = 0; col < 8; ++col) {
+            const Vec2 at(0.006 + 0.011 * col, 0.006 + 0.011 * row);
+            const int kind = (row + col) % 3;
+            if (kind == 0) p.addPolygon(at, rectangle(0.009, 0.003), 3000, 2 * M_PI * rng.uniform());
+            else if (kind == 1) p.addPolygon(at, regularPolygon(6, 4e-3, 2 * M_PI * rng.uniform()), 3000);
+            else p.addPolygon(at, irregularPolygon(rng, 6, 4e-3, 1.6, 0.4), 3000);
+            p.vel.back() = Vec2(rng.uniform() - 0.5, rng.uniform() - 0.5);  // m/s
+            p.omega.back() = 200.0 * (rng.uniform() - 0.5);                 // rad/s
+        }
+    World w(def, std::move(p), boxWalls(0.09, 0.09, true));
+    const size_t n = w.particles().size();
+    std::vector<uint8_t> held(n * n);
+    int touching = 0;
+    for (int step = 0; step < 3000; ++step) {
+        w.step();
+        const Particles& q = w.particles();
+        const Box2dPolygons fresh(q, 1e3);
+        std::fill(held.begin(), held.end(), 0);
+        for (const Contact& c : w.contacts().particle) held[size_t(c.i) * n + size_t(c.j)] = c.points > 0 ? 2 : 1;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j) {
+                const bool touches = particleManifold(q, int(i), int(j), fresh).count > 0;
+                if (touches != (held[i * n + j] == 2))
+                    FAIL_CHECK("step ", step, ": pair ", i, "-", j, " touches ", touches, ", in the world's list ", held[i * n + j] > 0,
+                               " touching ", held[i * n + j] == 2);
+                touching += touches;
+            }
+    }
+    CHECK(touching > 1000);
 }
