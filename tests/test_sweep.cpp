@@ -2,6 +2,7 @@
 // table, and what a run folder says about its run.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -34,6 +35,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 nlohmann::json fakeSummary(double angle, bool passed)
 {
     return {{"timings", {{"wall_seconds", 1.5}}},
+            {"run_time", {{"actual_s", 1.25}, {"forecast_s", 0.75}}},
             {"results", {{"particles", 200}, {"surface_fit", {{"angle_deg", angle}, {"method", "text is left out"}}},
                          {"walls", {{{"name", "bottom"}, {"normal_force_n_m", 12.5}, {"force_n_m", {0.25, -12.5}}}}}}},
             {"expectations", {{{"key", "surface_fit.angle_deg"}, {"passed", passed}}}}};
@@ -118,20 +120,23 @@ TEST_CASE("the table: varied values, seed, outcome, every scalar result, expecta
     std::vector<RunRecord> rows(2);
     rows[0].run = plan[0], rows[0].status = RunStatus::ok, rows[0].exit_code = 0, rows[0].wall_s = 1.5;
     rows[0].summary = fakeSummary(24.25, true);
+    rows[0].loop_s = 1.25, rows[0].forecast_s = 0.75;  // as readRunFolder reads them from it
     rows[1].run = plan[1], rows[1].status = RunStatus::failed, rows[1].exit_code = 3, rows[1].wall_s = 0.5;
     rows[1].message = "run failed: particle 7, step 12, \"overlap\"";
     const std::string csv = sweepCsv(vary, rows);
     const std::string header = csv.substr(0, csv.find('\n'));
-    CHECK(header == "contact.rolling_limit,seed,status,exit_code,wall_s,message,particles,surface_fit.angle_deg,"
+    CHECK(header == "contact.rolling_limit,seed,status,exit_code,wall_s,loop_s,forecast_s,message,particles,surface_fit.angle_deg,"
                     "walls.bottom.force_n_m.0,walls.bottom.force_n_m.1,walls.bottom.normal_force_n_m,expect:surface_fit.angle_deg");
-    CHECK(contains(csv, "\n0.5,1,ok,0,1.5,,200,24.25,0.25,-12.5,12.5,pass\n"));
-    CHECK(contains(csv, "\n2.5,1,failed,3,0.5,\"run failed: particle 7, step 12, \"\"overlap\"\"\",,,,,,\n"));
+    CHECK(contains(csv, "\n0.5,1,ok,0,1.5,1.25,0.75,,200,24.25,0.25,-12.5,12.5,pass\n"));
+    CHECK(contains(csv, "\n2.5,1,failed,3,0.5,,,\"run failed: particle 7, step 12, \"\"overlap\"\"\",,,,,,\n"));
     const nlohmann::json j = sweepJson("f.toml", vary, rows);
     CHECK(j["runs"].size() == 2);
     CHECK(j["runs"][0]["values"]["contact.rolling_limit"] == 0.5);
     CHECK(j["vary"][0]["values"][1] == 2.5);
     CHECK(j["runs"][0]["results"]["surface_fit.angle_deg"] == 24.25);
     CHECK(j["runs"][1]["status"] == "failed");
+    CHECK(j["runs"][0]["forecast_s"] == 0.75);
+    CHECK(j["runs"][1]["loop_s"].is_null());
     CHECK(j["runs"][1]["message"] == rows[1].message);
 }
 
@@ -150,8 +155,18 @@ TEST_CASE("a run folder: finished when summary.json is complete, and else the lo
     r = readRunFolder(run, dir.string());
     CHECK(r.status == RunStatus::expectation_failed);
     CHECK(r.wall_s == 1.5);
+    CHECK(r.loop_s == 1.25);
+    CHECK(r.forecast_s == 0.75);
     std::ofstream(dir / "summary.json") << fakeSummary(20, true).dump();
     CHECK(readRunFolder(run, dir.string()).status == RunStatus::ok);
+    // A run without a forecast (a resume) writes "none": no number, and the row still reads.
+    nlohmann::json resumed = fakeSummary(20, true);
+    resumed["run_time"]["forecast_s"] = "none";
+    std::ofstream(dir / "summary.json") << resumed.dump();
+    r = readRunFolder(run, dir.string());
+    CHECK(r.status == RunStatus::ok);
+    CHECK(std::isnan(r.forecast_s));
+    CHECK(r.loop_s == 1.25);
     CHECK(failureMessage("a\nb\n") == "b");
     fs::remove_all(dir);
 }

@@ -19,6 +19,8 @@ struct RunRecord {
     RunStatus status = RunStatus::missing;
     int exit_code = -1;           ///< -1: not known (a run that never finished, seen by --collect)
     double wall_s = NAN;          ///< the run's own timings.wall_seconds, else the process's wall time
+    double loop_s = NAN;          ///< its time loop's wall time (run_time.actual_s), NAN without a summary
+    double forecast_s = NAN;      ///< what the run forecast for its time loop (run_time.forecast_s), NAN without one
     std::string message;          ///< why a run failed: the last error line of its log.txt
     nlohmann::json summary;       ///< summary.json, null while the run has none
 };
