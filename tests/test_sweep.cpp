@@ -159,7 +159,7 @@ TEST_CASE("a run folder: finished when summary.json is complete, and else the lo
     CHECK(r.forecast_s == 0.75);
     std::ofstream(dir / "summary.json") << fakeSummary(20, true).dump();
     CHECK(readRunFolder(run, dir.string()).status == RunStatus::ok);
-    // A run without a forecast (a resume) writes "none": no number, and the row still reads.
+    // A run started without a forecast writes "none": no number, and the row still reads.
     nlohmann::json resumed = fakeSummary(20, true);
     resumed["run_time"]["forecast_s"] = "none";
     std::ofstream(dir / "summary.json") << resumed.dump();

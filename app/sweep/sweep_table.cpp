@@ -119,7 +119,7 @@ RunRecord readRunFolder(const PlannedRun& run, const std::string& dir)
         if (!e["passed"].get<bool>()) r.status = RunStatus::expectation_failed;
     r.exit_code = r.status == RunStatus::ok ? 0 : kExpectationFailedExit;  // what `orehold run` returned
     r.wall_s = r.summary["timings"].value("wall_seconds", NAN);
-    // The forecast is "none" where the run had none (a resume, which is not calibrated).
+    // A run started without a forecast writes "none" (run_outputs.cpp): no number.
     const nlohmann::json run_time = r.summary.value("run_time", nlohmann::json::object());
     const auto number = [&](const char* key) { return run_time.contains(key) && run_time[key].is_number() ? run_time[key].get<double>() : NAN; };
     r.loop_s = number("actual_s");
