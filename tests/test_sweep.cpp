@@ -120,7 +120,6 @@ TEST_CASE("the table: varied values, seed, outcome, every scalar result, expecta
     std::vector<RunRecord> rows(2);
     rows[0].run = plan[0], rows[0].status = RunStatus::ok, rows[0].exit_code = 0, rows[0].wall_s = 1.5;
     rows[0].summary = fakeSummary(24.25, true);
-    rows[0].loop_s = 1.25, rows[0].forecast_s = 0.75;  // as readRunFolder reads them from it
     rows[1].run = plan[1], rows[1].status = RunStatus::failed, rows[1].exit_code = 3, rows[1].wall_s = 0.5;
     rows[1].message = "run failed: particle 7, step 12, \"overlap\"";
     const std::string csv = sweepCsv(vary, rows);
@@ -155,8 +154,8 @@ TEST_CASE("a run folder: finished when summary.json is complete, and else the lo
     r = readRunFolder(run, dir.string());
     CHECK(r.status == RunStatus::expectation_failed);
     CHECK(r.wall_s == 1.5);
-    CHECK(r.loop_s == 1.25);
-    CHECK(r.forecast_s == 0.75);
+    CHECK(runTimeSeconds(r, "actual_s") == 1.25);
+    CHECK(runTimeSeconds(r, "forecast_s") == 0.75);
     std::ofstream(dir / "summary.json") << fakeSummary(20, true).dump();
     CHECK(readRunFolder(run, dir.string()).status == RunStatus::ok);
     // A run started without a forecast writes "none": no number, and the row still reads.
@@ -165,8 +164,8 @@ TEST_CASE("a run folder: finished when summary.json is complete, and else the lo
     std::ofstream(dir / "summary.json") << resumed.dump();
     r = readRunFolder(run, dir.string());
     CHECK(r.status == RunStatus::ok);
-    CHECK(std::isnan(r.forecast_s));
-    CHECK(r.loop_s == 1.25);
+    CHECK(std::isnan(runTimeSeconds(r, "forecast_s")));
+    CHECK(runTimeSeconds(r, "actual_s") == 1.25);
     CHECK(failureMessage("a\nb\n") == "b");
     fs::remove_all(dir);
 }

@@ -119,12 +119,14 @@ RunRecord readRunFolder(const PlannedRun& run, const std::string& dir)
         if (!e["passed"].get<bool>()) r.status = RunStatus::expectation_failed;
     r.exit_code = r.status == RunStatus::ok ? 0 : kExpectationFailedExit;  // what `orehold run` returned
     r.wall_s = r.summary["timings"].value("wall_seconds", NAN);
-    // A run started without a forecast writes "none" (run_outputs.cpp): no number.
-    const nlohmann::json run_time = r.summary.value("run_time", nlohmann::json::object());
-    const auto number = [&](const char* key) { return run_time.contains(key) && run_time[key].is_number() ? run_time[key].get<double>() : NAN; };
-    r.loop_s = number("actual_s");
-    r.forecast_s = number("forecast_s");
     return r;
+}
+
+double runTimeSeconds(const RunRecord& r, const char* key)
+{
+    if (!r.summary.is_object() || !r.summary.contains("run_time")) return NAN;
+    const nlohmann::json& run_time = r.summary["run_time"];
+    return run_time.contains(key) && run_time[key].is_number() ? run_time[key].get<double>() : NAN;
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> flattenResults(const nlohmann::json& results)
@@ -151,7 +153,7 @@ std::string sweepCsv(const std::vector<Vary>& vary, const std::vector<RunRecord>
         f.push_back(std::to_string(r.run.seed));
         f.push_back(statusName(r.status));
         f.push_back(r.exit_code >= 0 ? std::to_string(r.exit_code) : "");
-        for (const double s : {r.wall_s, r.loop_s, r.forecast_s}) f.push_back(cell(numberOrNull(s)));
+        for (const double s : {r.wall_s, runTimeSeconds(r, "actual_s"), runTimeSeconds(r, "forecast_s")}) f.push_back(cell(numberOrNull(s)));
         f.push_back(r.message);
         std::map<std::string, nlohmann::json> res;
         if (!r.summary.is_null())
@@ -180,8 +182,8 @@ nlohmann::json sweepJson(const std::string& file, const std::vector<Vary>& vary,
             for (auto& [k, x] : flattenResults(r.summary["results"])) results[k] = x;
         runs.push_back({{"values", values}, {"seed", r.run.seed}, {"dir", r.run.dir}, {"status", statusName(r.status)},
                         {"exit_code", r.exit_code >= 0 ? nlohmann::json(r.exit_code) : nlohmann::json(nullptr)},
-                        {"wall_s", numberOrNull(r.wall_s)}, {"loop_s", numberOrNull(r.loop_s)},
-                        {"forecast_s", numberOrNull(r.forecast_s)}, {"message", r.message}, {"results", results},
+                        {"wall_s", numberOrNull(r.wall_s)}, {"loop_s", numberOrNull(runTimeSeconds(r, "actual_s"))},
+                        {"forecast_s", numberOrNull(runTimeSeconds(r, "forecast_s"))}, {"message", r.message}, {"results", results},
                         {"expectations", r.summary.is_null() ? nlohmann::json::array()
                                                              : r.summary.value("expectations", nlohmann::json::array())}});
     }

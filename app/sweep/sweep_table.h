@@ -19,8 +19,6 @@ struct RunRecord {
     RunStatus status = RunStatus::missing;
     int exit_code = -1;           ///< -1: not known (a run that never finished, seen by --collect)
     double wall_s = NAN;          ///< the run's own timings.wall_seconds, else the process's wall time
-    double loop_s = NAN;          ///< its time loop's wall time (run_time.actual_s), NAN without a summary
-    double forecast_s = NAN;      ///< what the run forecast for its time loop (run_time.forecast_s), NAN without one
     std::string message;          ///< why a run failed: the last error line of its log.txt
     nlohmann::json summary;       ///< summary.json, null while the run has none
 };
@@ -29,6 +27,11 @@ struct RunRecord {
 /// atomically, last), then ok (exit code 0) or expectation_failed (5) from its expectations; missing otherwise,
 /// with the last error line of log.txt as the message.
 RunRecord readRunFolder(const PlannedRun& run, const std::string& dir);
+
+/// A number of the run's summary.json `run_time`, s: "actual_s" (its time loop's wall time) or
+/// "forecast_s" (its own forecast of that). NAN without a summary, or where the run wrote "none"
+/// (a run started without a forecast).
+double runTimeSeconds(const RunRecord& r, const char* key);
 
 /// The last line of a log that says what went wrong ("run failed: ...", "error: ..."), else its
 /// last non-empty line.
