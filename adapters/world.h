@@ -236,12 +236,6 @@ private:
     /// Whether particle p is a seam particle (ContactSlices::seam_bits).
     bool isSeam(size_t p) const { return isSeam(slices_.seam_bits.data(), p); }
     static bool isSeam(const uint64_t* bits, size_t p) { return (bits[p >> 6] >> (p & 63)) & 1; }
-    /// Seam contact u's place in slices_.seam_contacts, and so in results_.
-    size_t seamRank(size_t u) const
-    {
-        const auto& list = slices_.seam_contacts;
-        return size_t(std::lower_bound(list.begin(), list.end(), uint32_t(u)) - list.begin());
-    }
     void frameForces();
     /// The paper's cap on particle i's summed moment, by local pointer: a store to `locked` (a
     /// byte) may alias anything, and would make the compiler reload every array's address from
@@ -347,13 +341,14 @@ private:
     ContactSlices slices_;
     bool slices_dirty_ = true;
     /// Per seam contact (ContactSlices::seam_contacts): the force on the second body and the
-    /// torques on both.
+    /// torques on both, and whether it touched (apart: all zero). Whether it touched is kept
+    /// beside, not in, the 32 bytes: in them it would take 16 more.
     struct ContactResult {
         Vec2 force = Vec2::Zero();
         double torque_first = 0, torque_second = 0;
-        int32_t touching = 0;
     };
     std::vector<ContactResult> results_;
+    std::vector<uint8_t> results_touching_;
     std::vector<ContactPointStream> block_points_;  ///< per slice, reused from step to step
     std::vector<BlowUp> blow_ups_;                  ///< per slice: its pairs', then its walls' first
     std::unique_ptr<Box2dPolygons> polygons_;

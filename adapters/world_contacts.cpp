@@ -76,11 +76,16 @@ void World::contactForces()
     const size_t slices = slices_.pair_begin.size() - 1;
     // Zeroed by the slices (contactSlice).
     results_.resize(slices_.seam_contacts.size());
+    results_touching_.resize(slices_.seam_contacts.size());
     blow_ups_.assign(2 * slices, BlowUp{});
+    // Sized here, on this thread: the first allocation on another thread opens its own malloc
+    // arena, resident for the rest of the run.
     block_points_.resize(slices);
+    for (ContactPointStream& points : block_points_) points.resize(2 * kBlock);  // at most two points per contact
     if (energy_on_) {
         contact_energy_.resize(contacts_.particle.size() + contacts_.wall.size());
         block_energy_.resize(slices);
+        for (auto& energy : block_energy_) energy.resize(2 * kBlock);
     }
     // The seam sums wait for every slice's results, in the same region.
     const auto hit = [&] { return std::any_of(blow_ups_.begin(), blow_ups_.end(), [](const BlowUp& e) { return e.hit; }); };
@@ -101,13 +106,8 @@ void World::contactSlice(size_t slice)
         p_.torque[i] = 0.0;
         p_.contact_count[i] = 0;
     }
-    ContactPointStream& points = block_points_[slice];
-    points.resize(2 * kBlock);  // at most two points per contact; rows are written, not zeroed
-    ContactEnergy* energy = nullptr;
-    if (energy_on_) {
-        block_energy_[slice].resize(2 * kBlock);
-        energy = block_energy_[slice].data();
-    }
+    ContactPointStream& points = block_points_[slice];  // rows are written, not zeroed
+    ContactEnergy* const energy = energy_on_ ? block_energy_[slice].data() : nullptr;
     const bool seams = !slices_.seam_particles.empty();
     const auto run = [&](size_t begin, size_t end, BlowUp& blow_up) {
         // The rows come in pair-list order, and so meet the seam contacts in theirs.
@@ -120,6 +120,7 @@ void World::contactSlice(size_t slice)
         // thread that writes them. Zeroed all at once before the slices, on one thread, they cost
         // 3 % of a two-thread step at 30k discs, the lines coming over from the other core's cache.
         std::fill(results_.begin() + seam_next, results_.begin() + rank(end), ContactResult{});
+        std::fill(results_touching_.begin() + seam_next, results_touching_.begin() + rank(end), uint8_t(0));
         for (size_t b = begin; b < end; b += kBlock) {
             const size_t count = emitContactPoints(b, std::min(end, b + kBlock), points.data(), blow_up);
             if (blow_up.hit) return;
@@ -317,7 +318,6 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             wc.point = r.count > 1 && c.f_n > 0 ? Vec2(centre / c.f_n) : r.point;
         }
         c.touching = true;
-        out.touching = 1;
         if (rolling && p_.isDisc(j) && (wall || p_.isDisc(i))) {
             const double wall_omega = wall ? wall_state_[c.j].omega : 0.0;
             const double m_first = rollingResistance(c, i, j, wall_omega, kEnergy ? &contact_energy : nullptr);
@@ -335,6 +335,7 @@ void World::sumContactPoints(const ContactPointRow* rows, size_t count, const Co
             while (seam_next < n_seam && seam_contacts[seam_next] < uint32_t(r.contact)) ++seam_next;
             if (seam_next < n_seam && seam_contacts[seam_next] == uint32_t(r.contact)) {
                 results_[seam_next] = out;
+                results_touching_[seam_next] = 1;
                 seam_j = isSeam(seam_bits, size_t(j));
                 seam_i = !wall && isSeam(seam_bits, size_t(i));
             }
@@ -404,49 +405,73 @@ void World::buildSlices()
     cs.seam_contacts.clear();
     slices_dirty_ = false;
     if (slices == 1) return;
+    // Nothing here grows a list on the other threads: the first allocation on a thread opens its
+    // own malloc arena, and at a million discs the lists these passes once collected there held
+    // 1 MiB, resident for the run. The threads count and write into lists sized on this one.
+    //
     // The seam particles: second bodies of pairs whose first is in an earlier slice (a few rows
-    // of particles where the slices meet, as the particles lie in space).
-    std::vector<std::vector<int32_t>> found(slices);
-    parallelSlices(int(slices), parallel(), [&](size_t s) {
-        for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u)
-            if (size_t(contacts_.particle[u].j) >= cs.particle_begin[s + 1]) found[s].push_back(contacts_.particle[u].j);
-    });
-    for (const std::vector<int32_t>& f : found) cs.seam_particles.insert(cs.seam_particles.end(), f.begin(), f.end());
-    std::sort(cs.seam_particles.begin(), cs.seam_particles.end());
-    cs.seam_particles.erase(std::unique(cs.seam_particles.begin(), cs.seam_particles.end()), cs.seam_particles.end());
+    // of particles where the slices meet, as the particles lie in space). The threads mark them
+    // at once; an OR sets the same bits in any order.
     cs.seam_bits.assign((np + 63) / 64, 0);
-    for (const int32_t p : cs.seam_particles) cs.seam_bits[size_t(p) >> 6] |= uint64_t(1) << (size_t(p) & 63);
-    const auto seamIndex = [&](int32_t p) {
-        return int32_t(std::lower_bound(cs.seam_particles.begin(), cs.seam_particles.end(), p) - cs.seam_particles.begin());
-    };
-    // Their entries, per slice in pair-list order: its pairs, then its walls. Slice after slice
-    // that is each one's pair-list order too, as a particle's wall contacts are all in its own.
-    std::vector<std::vector<std::pair<int32_t, int32_t>>> entries(slices);  // (seam index, entry)
+    uint64_t* const bits = cs.seam_bits.data();
     parallelSlices(int(slices), parallel(), [&](size_t s) {
         for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u) {
-            const Contact& c = contacts_.particle[u];
-            if (isSeam(size_t(c.i))) entries[s].emplace_back(seamIndex(c.i), int32_t(2 * u));
-            if (isSeam(size_t(c.j))) entries[s].emplace_back(seamIndex(c.j), int32_t(2 * u + 1));
-        }
-        for (size_t w = cs.wall_begin[s]; w < cs.wall_begin[s + 1]; ++w) {
-            const int32_t p = contacts_.wall[w].i;
-            if (isSeam(size_t(p))) entries[s].emplace_back(seamIndex(p), int32_t(2 * (n_pair + w) + 1));
+            const size_t j = size_t(contacts_.particle[u].j);
+            if (j >= cs.particle_begin[s + 1]) __atomic_fetch_or(&bits[j >> 6], uint64_t(1) << (j & 63), __ATOMIC_RELAXED);
         }
     });
-    // A counting sort by seam particle keeps each one's entries in that order.
-    cs.seam_start.assign(cs.seam_particles.size() + 1, 0);
-    for (const auto& list : entries)
-        for (const auto& e : list) ++cs.seam_start[size_t(e.first) + 1];
+    // A seam particle's index among them: the seam particles in the words before its own, and
+    // below it in its word.
+    std::vector<int32_t> before(cs.seam_bits.size() + 1, 0);
+    for (size_t w = 0; w < cs.seam_bits.size(); ++w) before[w + 1] = before[w] + __builtin_popcountll(bits[w]);
+    cs.seam_particles.reserve(size_t(before.back()));
+    for (size_t w = 0; w < cs.seam_bits.size(); ++w)
+        for (uint64_t b = bits[w]; b != 0; b &= b - 1) cs.seam_particles.push_back(int32_t(64 * w + size_t(__builtin_ctzll(b))));
+    const auto seamIndex = [&](size_t p) {
+        return size_t(before[p >> 6] + __builtin_popcountll(bits[p >> 6] & ((uint64_t(1) << (p & 63)) - 1)));
+    };
+    // The seam contacts, those with a seam particle, in pair-list order (the slices' pairs, then
+    // their walls): counted per slice, then written into each slice's run of the list.
+    const auto pairHasSeam = [&](size_t u) { return isSeam(size_t(contacts_.particle[u].i)) || isSeam(size_t(contacts_.particle[u].j)); };
+    const auto wallHasSeam = [&](size_t w) { return isSeam(size_t(contacts_.wall[w].i)); };
+    std::vector<size_t> at(2 * slices + 1, 0);  // slice s's pairs from at[s], its walls from at[slices + s]
+    parallelSlices(int(slices), parallel(), [&](size_t s) {
+        size_t pairs = 0, walls = 0;  // counted here, not in `at`: its entries share a cache line
+        for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u) pairs += pairHasSeam(u);
+        for (size_t w = cs.wall_begin[s]; w < cs.wall_begin[s + 1]; ++w) walls += wallHasSeam(w);
+        at[s + 1] = pairs, at[slices + s + 1] = walls;
+    });
+    std::partial_sum(at.begin(), at.end(), at.begin());
+    cs.seam_contacts.resize(at.back());
+    parallelSlices(int(slices), parallel(), [&](size_t s) {
+        size_t out = at[s];
+        for (size_t u = cs.pair_begin[s]; u < cs.pair_begin[s + 1]; ++u)
+            if (pairHasSeam(u)) cs.seam_contacts[out++] = uint32_t(u);
+        out = at[slices + s];
+        for (size_t w = cs.wall_begin[s]; w < cs.wall_begin[s + 1]; ++w)
+            if (wallHasSeam(w)) cs.seam_contacts[out++] = uint32_t(n_pair + w);
+    });
+    // Each seam particle's entries, in the seam contacts' order, which is its pair-list order
+    // (its walls follow its pairs on one thread too): a counting sort by seam particle, whose
+    // starts end up in seam_start once each entry has moved its particle's on.
+    const auto forEachEntry = [&](auto&& fn) {
+        for (size_t rank = 0; rank < cs.seam_contacts.size(); ++rank) {
+            const size_t u = cs.seam_contacts[rank];
+            if (u >= n_pair) {
+                fn(seamIndex(size_t(contacts_.wall[u - n_pair].i)), int32_t(2 * rank + 1));
+                continue;
+            }
+            const Contact& c = contacts_.particle[u];
+            if (isSeam(size_t(c.i))) fn(seamIndex(size_t(c.i)), int32_t(2 * rank));
+            if (isSeam(size_t(c.j))) fn(seamIndex(size_t(c.j)), int32_t(2 * rank + 1));
+        }
+    };
+    cs.seam_start.assign(cs.seam_particles.size() + 2, 0);
+    forEachEntry([&](size_t k, int32_t) { ++cs.seam_start[k + 2]; });
     std::partial_sum(cs.seam_start.begin(), cs.seam_start.end(), cs.seam_start.begin());
     cs.seam_entries.resize(size_t(cs.seam_start.back()));
-    std::vector<int32_t> fill(cs.seam_start.begin(), cs.seam_start.end() - 1);
-    for (const auto& list : entries)
-        for (const auto& e : list) cs.seam_entries[size_t(fill[size_t(e.first)]++)] = e.second;
-    // Results are kept for the seam contacts only: the entries name them by their rank.
-    for (const int32_t e : cs.seam_entries) cs.seam_contacts.push_back(uint32_t(e >> 1));
-    std::sort(cs.seam_contacts.begin(), cs.seam_contacts.end());
-    cs.seam_contacts.erase(std::unique(cs.seam_contacts.begin(), cs.seam_contacts.end()), cs.seam_contacts.end());
-    for (int32_t& e : cs.seam_entries) e = int32_t(2 * seamRank(size_t(e >> 1)) + size_t(e & 1));
+    forEachEntry([&](size_t k, int32_t entry) { cs.seam_entries[size_t(cs.seam_start[k + 1]++)] = entry; });
+    cs.seam_start.pop_back();
 }
 
 void World::sumSeams(size_t share, size_t shares)
@@ -463,7 +488,7 @@ void World::sumSeams(size_t share, size_t shares)
             const ContactResult& r = results_[size_t(entry >> 1)];
             if (entry & 1) f += r.force, torque += r.torque_second;
             else f -= r.force, torque += r.torque_first;
-            count += r.touching;
+            count += results_touching_[size_t(entry >> 1)];
         }
         p_.force[p] = f;
         p_.torque[p] = torque;
