@@ -62,8 +62,11 @@ for row in rows:
     wall, cpu = [x[0] for x in reps.get(t, [])], [x[1] for x in reps.get(t, [])]
     for col, want in ((6, median(wall)), (7, min(wall)), (8, max(wall)), (9, median(cpu)), (10, min(cpu)), (11, max(cpu))):
         check(rel(float(f[col]), want) < 6e-3, f"threads {t}: column {col} {f[col]} = {want:.4g} from the repeats")
-    peak, per = float(f[12]), float(f[13])
-    check(0 < per < peak * 1048576 / 2600, f"threads {t}: {per} bytes per particle, below peak RSS / particles")
+    if t == 1:
+        peak, per = float(f[12]), float(f[13])
+        check(0 < per < peak * 1048576 / 2600, f"threads {t}: {per} bytes per particle, below peak RSS / particles")
+    else:  # made after the first thread count's world: the process's peak is not its own
+        check(f[12:14] == ["-", "-"], f"threads {t}: memory not measured ({f[12:14]})")
     check(float(f[5]) >= 0, "contacts per particle")
 
 # The wide case: 3 settled boxes side by side, in bands bottom up, each band left to right.

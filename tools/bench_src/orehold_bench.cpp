@@ -172,15 +172,20 @@ int main(int argc, char** argv)
         for (size_t k = 0; k < worlds.size(); ++k) {
             const Spread w = spread(per_wall[k]), u = spread(per_cpu[k]);
             const double contacts = double(worlds[k]->contacts().touchingCount()) / n;
-            const double bytes = (peak - rss_at_start) / n;
+            // The peak is the first thread count's world's: the others, made after it, are not
+            // measured (a thread count's own: run it first, or alone).
+            const std::string memory =
+                k == 0 ? fmt::format("peak RSS {:.1f} MiB ({:.1f} at start): {:.0f} bytes per particle", peak / 1048576,
+                                     rss_at_start / 1048576, (peak - rss_at_start) / n)
+                       : fmt::format("peak RSS not measured (the process's is threads {}'s)", threads[0]);
             fmt::print("{} {} {}: {} particles, {} threads, {:.3f} contacts per particle; particle-steps/s median {:.4e} "
-                       "(min {:.4e}, max {:.4e}), per CPU second median {:.4e} (min {:.4e}, max {:.4e}); "
-                       "peak RSS {:.1f} MiB ({:.1f} at start): {:.0f} bytes per particle\n",
+                       "(min {:.4e}, max {:.4e}), per CPU second median {:.4e} (min {:.4e}, max {:.4e}); {}\n",
                        case_name, c.shape, c.law, n, threads[k], contacts, w.median, w.min, w.max, u.median, u.min,
-                       u.max, peak / 1048576, rss_at_start / 1048576, bytes);
-            rows += fmt::format("| {} | {} | {} | {} | {} | {:.2f} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.1f} | {:.0f} |\n",
+                       u.max, memory);
+            rows += fmt::format("| {} | {} | {} | {} | {} | {:.2f} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {} |\n",
                                 case_name, c.shape, c.law, n, threads[k], contacts, w.median, w.min, w.max, u.median,
-                                u.min, u.max, peak / 1048576, bytes);
+                                u.min, u.max,
+                                k == 0 ? fmt::format("{:.1f} | {:.0f}", peak / 1048576, (peak - rss_at_start) / n) : "- | -");
         }
         if (worlds.size() > 1) fmt::print("all thread counts ended in the same state, bit for bit\n");
         if (markdown) fmt::print("{}", rows);
