@@ -78,15 +78,7 @@ void World::contactForces()
     results_.resize(slices_.seam_contacts.size());
     results_touching_.resize(slices_.seam_contacts.size());
     blow_ups_.assign(2 * slices, BlowUp{});
-    // Sized here, on this thread: the first allocation on another thread opens its own malloc
-    // arena, resident for the rest of the run.
-    block_points_.resize(slices);
-    for (ContactPointStream& points : block_points_) points.resize(2 * kBlock);  // at most two points per contact
-    if (energy_on_) {
-        contact_energy_.resize(contacts_.particle.size() + contacts_.wall.size());
-        block_energy_.resize(slices);
-        for (auto& energy : block_energy_) energy.resize(2 * kBlock);
-    }
+    if (energy_on_) contact_energy_.resize(contacts_.particle.size() + contacts_.wall.size());
     // The seam sums wait for every slice's results, in the same region.
     const auto hit = [&] { return std::any_of(blow_ups_.begin(), blow_ups_.end(), [](const BlowUp& e) { return e.hit; }); };
     parallelSlicesThen(
@@ -400,6 +392,14 @@ void World::buildSlices()
         cs.particle_begin[s] = s == slices ? np : lo;
         cs.pair_begin[s] = firstOf(contacts_.particle, cs.particle_begin[s]);
         cs.wall_begin[s] = firstOf(contacts_.wall, cs.particle_begin[s]);
+    }
+    // Each slice's point buffers, sized here, on this thread: the first allocation on another
+    // thread opens its own malloc arena, resident for the rest of the run.
+    block_points_.resize(slices);
+    for (ContactPointStream& points : block_points_) points.resize(2 * kBlock);  // at most two points per contact
+    if (energy_on_) {
+        block_energy_.resize(slices);
+        for (auto& energy : block_energy_) energy.resize(2 * kBlock);
     }
     cs.seam_particles.clear();
     cs.seam_contacts.clear();
