@@ -131,6 +131,7 @@ add_library(orehold_app STATIC
   app/run/run_figures.cpp
   app/run/run_outputs.cpp
   app/run/runner.cpp
+  app/run/settle_record.cpp
   app/run/run_history.cpp
   app/run/run_shift.cpp
   app/run/shift_detector.cpp
@@ -231,6 +232,7 @@ if(OREHOLD_BUILD_TESTS)
     tests/test_run_figures.cpp
     tests/test_run_page.cpp
     tests/test_scenario_errors.cpp
+    tests/test_settle_record.cpp
     tests/test_threads.cpp
     tests/test_box2d_contained.cpp
     tests/test_pressure_history.cpp

@@ -37,6 +37,8 @@ struct Particles {
     bool isDisc(size_t i) const { return shape[i] < 0; }
 
     size_t size() const { return pos.size(); }
+    /// Particle i's kinetic energy, translation and rotation, J/m.
+    double kineticEnergy(size_t i) const { return 0.5 * (mass[i] * vel[i].squaredNorm() + inertia[i] * omega[i] * omega[i]); }
 
     /// Appends a round particle at rest (a disc, or a sphere with Body::sphere). density in kg/m^3.
     void addDisc(const Vec2& centre, double radius_m, double density_kg_m3, Body body = Body::disc);

@@ -433,8 +433,7 @@ void World::kick()
 double World::kineticEnergy() const
 {
     double e = 0.0;
-    for (size_t i = 0; i < p_.size(); ++i)
-        e += 0.5 * (p_.mass[i] * p_.vel[i].squaredNorm() + p_.inertia[i] * p_.omega[i] * p_.omega[i]);
+    for (size_t i = 0; i < p_.size(); ++i) e += p_.kineticEnergy(i);
     return e;
 }
 

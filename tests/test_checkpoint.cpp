@@ -120,8 +120,12 @@ TEST_CASE("checkpoint: a sealed payload with impossible particles is refused (th
 {
     const std::string payload = goodCheckpoint().substr(kHeader);
     const ScenarioDef sc = loadScenario(kSmallBox, {});
-    // Payload: RunClock, then the state: magic 16, time, step, n, then each array as count + data.
-    const size_t n_at = sizeof(RunClock) + 16 + 8 + 8;
+    // Payload: RunClock, the settle records (a count, none yet at 0.02 s), then the state: magic
+    // 16, time, step, n, then each array as count + data.
+    uint64_t records = 1;
+    std::memcpy(&records, payload.data() + sizeof(RunClock), sizeof records);
+    REQUIRE(records == 0);
+    const size_t n_at = sizeof(RunClock) + 8 + 16 + 8 + 8;
     uint64_t n = 0;
     std::memcpy(&n, payload.data() + n_at, sizeof n);
     REQUIRE(n > 0);

@@ -75,6 +75,15 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     CHECK(keys == known);
     CHECK(s["results"]["force_balance"].get<double>() == doctest::Approx(1.0).epsilon(1e-3).scale(0));
     CHECK(s["timings"]["settle_phases_not_settled"] == 0);
+    // The one settle of a lattice fill, as the forecast names it, and the criterion ended it.
+    const auto& settle = s["timings"]["settle"];
+    REQUIRE(settle.size() == 1);
+    CHECK(settle[0]["phase"] == "settle");
+    CHECK(settle[0]["settled"] == true);
+    CHECK(settle[0]["start_s"] == 0.0);
+    CHECK(settle[0]["simulated_s"] == s["timings"]["settle_time_s"]);
+    CHECK(settle[0]["simulated_s"].get<double>() < 1.0);  // settle_max
+    CHECK(settle[0]["kinetic_energy_per_particle_j_m"].get<double>() < s["scenario"]["procedure"]["settle_energy_j_m"].get<double>());
     CHECK(s["scenario"]["contact"]["friction_particle_deg"].get<double>() == doctest::Approx(34.0));
     // The energy balance closes (tests/test_energy.cpp checks its terms to 1 %). Here within 2 %:
     // this settling box's critical tangential dashpots and locking caps make slip rates that
@@ -87,6 +96,33 @@ TEST_CASE("a run leaves its files, and its summary closes the force balance")
     CHECK(!s["build"]["git_describe"].get<std::string>().empty());
     for (const auto& entry : fs::recursive_directory_iterator(dir))
         CHECK_MESSAGE(entry.path().string().find(".tmp") == std::string::npos, entry.path().string());
+}
+
+TEST_CASE("a settle phase that settle_max ends is named, with where its kinetic energy was left")
+{
+    // 0.1 s after the lattice's release its upper rows still fall (0.98 m/s by then, 0.05 m
+    // down) while the lowest have landed on the floor: the energy is in the upper rows' discs.
+    const fs::path dir = freshDir("orehold_run_unsettled");
+    REQUIRE(runTo(dir, INFINITY, {"procedure.settle_max=\"0.1 s\"", "expect=[]"}) == 0);
+    const auto s = nlohmann::json::parse(slurp(dir / "summary.json"));
+    CHECK(s["timings"]["settle_phases_not_settled"] == 1);
+    const auto& settle = s["timings"]["settle"];
+    REQUIRE(settle.size() == 1);
+    CHECK(settle[0]["settled"] == false);
+    CHECK(settle[0]["simulated_s"].get<double>() == doctest::Approx(0.1).epsilon(1e-3));
+    CHECK(settle[0]["forecast_assumed_s"] == 0.1);  // 25 % of settle_max, at least settle_min (0.1 s)
+    CHECK(settle[0]["kinetic_energy_per_particle_j_m"].get<double>() > s["scenario"]["procedure"]["settle_energy_j_m"].get<double>());
+    const auto& left = settle[0]["energy_left_in"];
+    CHECK(left["share"] == 0.9);
+    CHECK(left["particles"].get<int>() > 10);
+    CHECK(left["particles"].get<int>() < 200);
+    // Inside the 100 mm box, across most of it, and above its landed bottom rows (two diameters).
+    const double x0 = left["x_m"][0].get<double>(), x1 = left["x_m"][1].get<double>();
+    CHECK(x0 > 0.0);
+    CHECK(x1 < 0.1);
+    CHECK(x1 - x0 > 0.05);
+    CHECK(left["y_m"][0].get<double>() > 0.02);
+    CHECK(left["y_m"][0].get<double>() < left["y_m"][1].get<double>());
 }
 
 TEST_CASE("a sink that would take every particle left stops the run, saying the container has emptied")
@@ -124,4 +160,9 @@ TEST_CASE("checkpoint and resume reach the same final state as an uninterrupted 
     CHECK(slurp(whole / "particles.csv") == slurp(parts / "particles.csv"));
     CHECK(slurp(whole / "walls.csv") == slurp(parts / "walls.csv"));
     CHECK(slurp(whole / "series.csv") == slurp(parts / "series.csv"));
+    // The settle phase ended in the second part: the third's summary has it from the checkpoint.
+    const auto timings = [](const fs::path& d) { return nlohmann::json::parse(slurp(d / "summary.json"))["timings"]; };
+    REQUIRE(timings(whole)["settle"].size() == 1);
+    CHECK(timings(parts)["settle"] == timings(whole)["settle"]);
+    CHECK(timings(parts)["settle_time_s"] == timings(whole)["settle_time_s"]);
 }

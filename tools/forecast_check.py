@@ -5,15 +5,15 @@
 Markdown table: the forecasts of check and of the run (each calibrates), the run's longest (every settle
 phase to settle_max), the time loop's wall time (summary.json run_time.actual_s), its CPU
 time, the process's wall time, and actual/forecast; then each settle phase's simulated length,
-actual against forecast (the run's series.csv against check's phases), and their median ratio:
-the settle model's own error, apart from the rate's. Long scenarios run shortened by the --set
+actual against forecast (the run's summary.json timings.settle against check's phases; a * marks
+one that settle_max ended unsettled), and their median ratio: the settle model's own error,
+apart from the rate's. Long scenarios run shortened by the --set
 of SHORTEN below; check sees the same --set, so the forecast is for the run that is made.
 Exits 1 when a ratio lies outside [1/2, 2].
 
   tools/forecast_check.py [--bin build/orehold] [--only NAME[,NAME...]] [--keep DIR]
 """
 import argparse
-import csv
 import json
 import pathlib
 import re
@@ -56,25 +56,10 @@ def forecast_settles(check_text):
     return [float(m.group(1)) for m in re.finditer(r"^\s+(?:final )?settle(?: layer \d+)?\s+(\S+) s simulated", check_text, re.M)]
 
 
-def actual_settles(out, summary):
-    """Each settle phase's simulated seconds: a layer's from the series' count rising in the fill
-    (phase 0) to the next layer or the fill's end; a lattice's, the fill; any other (a pour's
-    settle, a final settle), what remains of settle_time_s."""
-    timings = summary["timings"]
-    if summary["scenario"]["particles"]["fill"] == "pour" or summary["scenario"]["procedure"].get("start_from"):
-        return [timings["settle_time_s"]] if timings["settle_phases"] else []
-    starts, last = [], None
-    with open(out / "series.csv") as f:
-        for r in csv.DictReader(f):
-            n, t = int(r["particles"]), float(r["t_s"])
-            if r["phase"] == "0" and (last is None or n > last) and (not starts or t > starts[-1]):
-                starts.append(t)
-            last = n
-    phases = timings["settle_phases"]
-    fill = [b - a for a, b in zip(starts, starts[1:] + [timings["events_start_s"]])][:phases] if phases else []
-    if len(fill) < phases:
-        fill.append(timings["settle_time_s"] - sum(fill))
-    return fill
+def actual_settles(summary):
+    """Each settle phase's simulated seconds, in order (summary.json's timings.settle), with a *
+    where settle_max ended it unsettled."""
+    return [(r["simulated_s"], "" if r["settled"] else "*") for r in summary["timings"]["settle"]]
 
 
 def main():
@@ -109,8 +94,8 @@ def main():
                 failed(f"run exited {run.returncode}", run.stderr)
                 continue
             summary = json.loads((out / "summary.json").read_text())
-            settles = list(zip(actual_settles(out, summary), forecast_settles(check.stdout)))
-            phase_ratios.extend(a / f for a, f in settles if f > 0)
+            settles = list(zip(actual_settles(summary), forecast_settles(check.stdout)))
+            phase_ratios.extend(a / f for (a, _), f in settles if f > 0)
             rt, tm = summary["run_time"], summary["timings"]
             settle_max = summary["scenario"]["procedure"]["settle_max_s"]
             settle_share = tm["settle_time_s"] / (tm["settle_phases"] * settle_max) if tm["settle_phases"] and settle_max else 0
@@ -118,7 +103,7 @@ def main():
             ratio = rt["actual_s"] / forecast
             rows.append((f.relative_to(ROOT / "scenarios"), " ".join(sets), summary["derived"]["particles"], checked,
                          forecast, rt["forecast_longest_s"], rt["actual_s"], rt["cpu_s"], process_s, ratio, settle_share,
-                         " ".join(f"{a:.2g}/{f:.2g}" for a, f in settles) or "-"))
+                         " ".join(f"{a:.2g}{mark}/{f:.2g}" for (a, mark), f in settles) or "-"))
             if not 0.5 <= ratio <= 2.0:
                 outside.append(str(f.relative_to(ROOT)))
             if rt["actual_s"] > rt["forecast_longest_s"]:  # slower than every settle phase to settle_max: the rate missed

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "run/settle_record.h"
 #include "scenario/scenario.h"
 #include "world.h"
 
@@ -66,19 +67,19 @@ std::vector<ForecastPhase> forecastPhases(const ScenarioDef& s, int n, double se
         // Begins where another run's fill ended (fill_state.bin): no fill to price.
     } else if (s.fill.method == FillMethod::layers) {
         const int layers = std::min(s.fill.layers, n);
-        for (int k = 1; k <= layers; ++k) out.push_back({"settle layer " + std::to_string(k), settle, double(n) * k / layers});
+        for (int k = 1; k <= layers; ++k) out.push_back({settlePhaseName(k), settle, double(n) * k / layers});
     } else if (s.fill.method == FillMethod::pour) {
         out.push_back({"pour", pourDurationS(s, n), 0.5 * n});  // the count grows at a steady flow
-        out.push_back({"settle", settle, double(n)});
+        out.push_back({settlePhaseName(0), settle, double(n)});
     } else {
-        out.push_back({"settle", settle, double(n)});
+        out.push_back({settlePhaseName(0), settle, double(n)});
     }
     // A wall removed above a sink lets particles go: their count falls through the events.
     bool discharge = false;
     for (const EventDef& e : s.procedure.events) discharge |= e.removal() && std::isfinite(s.container.sink_below_m);
     const double left = discharge ? (1.0 - kTypicalDischargedFraction) * n : double(n);
     out.push_back({"events", eventsDurationS(s), 0.5 * (n + left)});
-    if (s.procedure.end == ProcedureEnd::settled) out.push_back({"final settle", settle, left});
+    if (s.procedure.end == ProcedureEnd::settled) out.push_back({settlePhaseName(-1), settle, left});
     out.push_back({"window", s.sensors.window_s, left});
     return out;
 }

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "errors.h"
 #include "run/cargo_shape.h"
@@ -22,6 +23,14 @@ inline void putString(std::ostream& out, const std::string& s)
 {
     putRaw(out, uint64_t(s.size()));
     out.write(s.data(), std::streamsize(s.size()));
+}
+
+/// A list of plain structs: its count, then each as it is.
+template <class T>
+void putRecords(std::ostream& out, const std::vector<T>& v)
+{
+    putRaw(out, uint64_t(v.size()));
+    for (const T& x : v) putRaw(out, x);
 }
 
 struct PayloadReader {
@@ -43,6 +52,16 @@ struct PayloadReader {
         std::string s(n, '\0');
         in.read(s.data(), std::streamsize(n));
         return s;
+    }
+    /// A list putRecords wrote.
+    template <class T>
+    std::vector<T> getRecords()
+    {
+        const uint64_t n = get<uint64_t>();
+        if (n > left() / sizeof(T)) throw truncated();
+        std::vector<T> v(n);
+        for (T& x : v) x = get<T>();
+        return v;
     }
     size_t left() { return size - size_t(in.tellg()); }
     InputError truncated() const { return InputError(fmt::format("{}: data ends early", source)); }

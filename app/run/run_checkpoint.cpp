@@ -21,8 +21,8 @@ std::string checkpointPath(const std::string& dir) { return (std::filesystem::pa
 
 uint64_t checkpointLayout()
 {
-    return fnv1a64(fmt::format("RunClock {} Contact {} WallContact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}",
-                               sizeof(RunClock), sizeof(Contact), sizeof(WallContact), sizeof(PolygonShape), sizeof(Vec2),
+    return fnv1a64(fmt::format("RunClock {} SettleRecord {} Contact {} WallContact {} PolygonShape {} Vec2 {} ShiftDetector {} EnergyBalance {}",
+                               sizeof(RunClock), sizeof(SettleRecord), sizeof(Contact), sizeof(WallContact), sizeof(PolygonShape), sizeof(Vec2),
                                ShiftDetector::stateBytes(), sizeof(EnergyBalance)));
 }
 
@@ -39,6 +39,7 @@ void Runner::writeCheckpoint() const
 {
     std::ostringstream out;
     putRaw(out, clock_);
+    putRecords(out, settle_records_);
     writeWorldState(out, *world_);
     sensors_->save(out);
     putString(out, series_.rows());
@@ -61,6 +62,7 @@ void Runner::readCheckpoint()
     PayloadReader r{std::istringstream(payload), path, payload.size()};
     clock_ = r.get<RunClock>();
     if (int32_t(clock_.phase) < 0 || clock_.phase > Phase::done) throw InputError(fmt::format("{}: bad run phase", path));
+    settle_records_ = r.getRecords<SettleRecord>();
     // Events first: walls removed or tilted by then must be so before the contacts are restored.
     if (!std::isnan(clock_.t0_s)) applyEvents(clock_.t0_s);
     readWorldState(r.in, *world_, path);

@@ -9,6 +9,7 @@
 #include "packing.h"
 #include "run/derived.h"
 #include "run/energy_report.h"
+#include "run/forecast.h"
 #include "run/run_figures.h"
 #include "run/rule_compare.h"
 #include "run/wall_results.h"
@@ -172,14 +173,24 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     if (janssen)
         results["janssen"] = {{"k0", janssen->k0}, {"c1_per_m", janssen->c1_per_m},
                               {"unit_weight_n_m3", janssen->unit_weight_n_m3}, {"bottom_pa", janssen->bottomPa()}};
+    // The settle phases' sums, in their order (the same additions as a running sum).
+    double settle_time_s = 0;
+    int unsettled = 0;
+    nlohmann::json settle = nlohmann::json::array();
+    for (const SettleRecord& r : settle_records_) {
+        settle_time_s += r.duration_s;
+        unsettled += !r.settled;
+        settle.push_back(settleRecordJson(r, expectedSettleS(sc_.procedure)));
+    }
     nlohmann::json timings = {
         {"wall_seconds", clock_.wall_seconds},
         {"steps", clock_.steps_run},
         {"simulated_s", w.time()},
         {"particle_steps_per_s", clock_.wall_seconds > 0 ? clock_.particle_steps / clock_.wall_seconds : 0.0},
-        {"settle_phases", clock_.settle_phases},
-        {"settle_phases_not_settled", clock_.settle_failures},
-        {"settle_time_s", clock_.settle_time_s},
+        {"settle_phases", settle_records_.size()},
+        {"settle_phases_not_settled", unsettled},
+        {"settle_time_s", settle_time_s},
+        {"settle", settle},
         {"settle_criterion", fmt::format("kinetic energy per particle < {:g} J/m (checked every {:g} s, "
                                          "after at least {:g} s, at most {:g} s per phase)",
                                          sc_.procedure.settle_energy_j_m, sc_.procedure.settle_check_s,
@@ -211,9 +222,14 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     const std::string forecast = std::isfinite(clock_.forecast.wall_s)
                                      ? fmt::format(" (forecast {:.2g} s, longest {:.2g} s)", clock_.forecast.wall_s, clock_.forecast.longest_s)
                                      : "";
+    // A phase settle_max ended is named: its length is what the forecast could not foresee.
+    std::string unsettled_note;
+    for (const SettleRecord& r : settle_records_)
+        if (!r.settled) unsettled_note += (unsettled_note.empty() ? "" : ", ") + settlePhaseName(r.layer);
+    if (!unsettled_note.empty()) unsettled_note = " (" + unsettled_note + " ended at settle_max, not settled)";
     if (!opt_.quiet)
-        fmt::print("{}: {} particles, settled in {:.3f} s simulated, {:.1f} s wall{}, {:.3g} particle-steps/s; "
-                   "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), clock_.settle_time_s,
+        fmt::print("{}: {} particles, settled in {:.3f} s simulated{}, {:.1f} s wall{}, {:.3g} particle-steps/s; "
+                   "force balance {:.5f}; results in {}\n", sc_.title, w.particles().size(), settle_time_s, unsettled_note,
                    clock_.wall_seconds, forecast, timings["particle_steps_per_s"].get<double>(), results["force_balance"].get<double>(), dir);
     return expectations;
 }

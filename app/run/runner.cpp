@@ -189,10 +189,22 @@ bool Runner::settledNow() const
 bool Runner::settlePhaseOver()
 {
     const bool timeout = world_->time() - clock_.phase_start_s >= sc_.procedure.settle_max_s;
-    if (!settledNow() && !timeout) return false;
-    clock_.settle_phases += 1;
-    clock_.settle_failures += !settledNow();
-    clock_.settle_time_s += world_->time() - clock_.phase_start_s;
+    const bool settled = settledNow();
+    if (!settled && !timeout) return false;
+    SettleRecord r;
+    r.layer = clock_.phase == Phase::final_settle ? -1 : sc_.fill.method == FillMethod::layers ? clock_.layers_added : 0;
+    r.settled = settled;
+    r.start_s = clock_.phase_start_s;
+    r.duration_s = world_->time() - clock_.phase_start_s;
+    r.kinetic_energy_per_particle_j_m = world_->kineticEnergy() / double(world_->particles().size());
+    if (!settled) {
+        r.left = energyHolders(world_->particles(), kHeldEnergyShare);
+        if (!opt_.quiet) {
+            finishProgressLine();
+            fmt::print(stderr, "{}\n", unsettledMessage(r, sc_.procedure.settle_energy_j_m));
+        }
+    }
+    settle_records_.push_back(r);
     return true;
 }
 

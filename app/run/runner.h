@@ -15,6 +15,7 @@
 #include "run/checkpoint_file.h"
 #include "run/pour.h"
 #include "run/pressure_history.h"
+#include "run/settle_record.h"
 #include "run/shift_detector.h"
 #include "run/tilt_schedule.h"
 #include "scenario/scenario.h"
@@ -40,9 +41,6 @@ struct RunClock {
     double main_end_s = NAN;
     double next_check_s = 0, next_series_s = 0, next_frame_s = 0, next_checkpoint_s = 0;
     int32_t frames = 0;
-    int32_t settle_phases = 0;
-    int32_t settle_failures = 0;    ///< settle phases that hit settle_max
-    double settle_time_s = 0;       ///< simulated time spent settling, all phases
     int64_t removed_particles = 0;  ///< taken out by the sink
     double wall_seconds = 0;        ///< spent so far, across resumes
     double cpu_seconds = 0;         ///< the process's CPU time, likewise
@@ -137,6 +135,7 @@ private:
     RunOptions opt_;
     Particles all_sites_;               ///< every particle at its lattice place (layers come from here)
     std::unique_ptr<World> world_;
+    std::vector<SettleRecord> settle_records_;  ///< the settle phases ended so far, in order
     std::unique_ptr<WallSensors> sensors_;
     CsvTable series_;
     std::vector<std::pair<double, std::string>> frame_files_;
