@@ -125,6 +125,27 @@ TEST_CASE("a settle phase that settle_max ends is named, with where its kinetic 
     CHECK(left["y_m"][0].get<double>() < left["y_m"][1].get<double>());
 }
 
+TEST_CASE("a layered fill records each layer's settle phase by its number, one after the other")
+{
+    const fs::path dir = freshDir("orehold_run_layers");
+    REQUIRE(runTo(dir, INFINITY, {"particles.fill=\"layers\"", "particles.layers=2", "procedure.settle_max=\"0.15 s\"",
+                                  "expect=[]"}) == 0);
+    const auto t = nlohmann::json::parse(slurp(dir / "summary.json"))["timings"];
+    const auto& settle = t["settle"];
+    REQUIRE(settle.size() == 2);
+    CHECK(t["settle_phases"] == 2);
+    CHECK(settle[0]["phase"] == "settle layer 1");
+    CHECK(settle[1]["phase"] == "settle layer 2");
+    CHECK(settle[0]["start_s"] == 0.0);
+    const double end_0 = settle[0]["start_s"].get<double>() + settle[0]["simulated_s"].get<double>();
+    CHECK(settle[1]["start_s"].get<double>() == doctest::Approx(end_0).epsilon(1e-12));
+    CHECK(t["settle_time_s"].get<double>() ==
+          doctest::Approx(settle[0]["simulated_s"].get<double>() + settle[1]["simulated_s"].get<double>()).epsilon(1e-12));
+    int unsettled = 0;
+    for (const auto& r : settle) unsettled += !r["settled"].get<bool>();
+    CHECK(t["settle_phases_not_settled"] == unsettled);
+}
+
 TEST_CASE("a sink that would take every particle left stops the run, saying the container has emptied")
 {
     // The sink at 100 mm, inside the 200 mm box: it takes the lattice's lower rows at once and

@@ -54,6 +54,20 @@ TEST_CASE("energy holders: the fewest particles holding the share, the most ener
     CHECK(energyHolders(p, 1.0).count == 2);
 }
 
+TEST_CASE("energy holders: their bounds span every one of them, not the last taken")
+{
+    Particles p = row(10);
+    p.vel[1] = Vec2(std::sqrt(6.0), 0.0);  // 3 J/m
+    p.vel[5] = Vec2(0.0, 2.0);             // 2 J/m
+    p.vel[8] = Vec2(std::sqrt(2.0), 0.0);  // 1 J/m, taken last
+    const EnergyHolders h = energyHolders(p, 1.0);
+    CHECK(h.count == 3);
+    CHECK(h.x_min_m == 1.0);
+    CHECK(h.x_max_m == 8.0);
+    CHECK(h.y_min_m == 0.5);
+    CHECK(h.y_max_m == 4.0);
+}
+
 TEST_CASE("energy holders: of two equal energies, the lower index")
 {
     Particles p = row(6);
