@@ -101,6 +101,9 @@ def main():
                 "wall time": summary["timings"]["wall_seconds"]}
     for w in r["walls"]:
         expected["mean pressure, " + w["name"]] = w["mean_normal_pressure_pa"] / 1e3
+    for p in summary["timings"]["settle"]:  # the small box settles: the phase's name alone
+        check(p["settled"], f"the page test's run settled its {p['phase']}")
+        expected[p["phase"]] = p["simulated_s"]
     for k in (1, frames - 1):
         dom = Dom(chromium(["--dump-dom", f"{url}#frame={k}"], work))
         check(dom.title.strip() == title + " - orehold", f"frame {k}: the page's title is the scenario's ({dom.title!r})")
@@ -119,6 +122,21 @@ def main():
         t = float(dom.by_id["frame-time"]["text"])
         check(abs(t - frame_time(run, k)) <= 1e-4 * max(1.0, abs(t)), f"frame {k}'s time {t} s is its file's")
         check(dom.by_id["status"]["text"].strip() == "", "no error on the page")
+
+    # A run whose settle settle_max ended: its row says where the energy was left.
+    cut = os.path.join(work, "unsettled")
+    subprocess.run([binary, "run", os.path.join(source, "scenarios/tutorial/small_box.toml"), "--quiet",
+                    "--set", 'procedure.settle_max="0.1 s"', "--set", "expect=[]", "--out", cut], check=True)
+    with open(os.path.join(cut, "summary.json")) as f:
+        phase = json.load(f)["timings"]["settle"][0]
+    left = phase["energy_left_in"]
+    dom = Dom(chromium(["--dump-dom", "file://" + os.path.abspath(os.path.join(cut, "index.html"))], work))
+    names = [row[0]["text"].strip() for row in dom.rows if len(row) >= 2]
+    want = f"settle (not settled at settle_max: 90 % of the kinetic energy in {left['particles']} particles, x "
+    row = [n for n in names if n.startswith(want)]
+    check(len(row) == 1, f"the unsettled run's page names where its energy was left ({want}...)")
+    low = f"{left['y_m'][0]:.4g}"  # the page's 4 digits, trailing zeros dropped, as %g does
+    check(f"y {low} to" in row[0], f"and its height from {low} m ({row[0]})")
 
     screenshot(f"{url}#frame={frames - 1}", os.path.join(work, "page.png"), work)
     served(binary, source, work)

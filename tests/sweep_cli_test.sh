@@ -36,11 +36,13 @@ vary=(--vary 'contact.rolling_limit=0.5,2.5')
 grep -Eq "4 to run, 2 at once; forecast [0-9]+:[0-9]{2} \(longest [0-9]+:[0-9]{2}\)$" "$work/sw1.txt" || fail "no sweep forecast: $(cat "$work/sw1.txt")"
 [ "$(rows "$work/sw/sweep.csv")" -eq 4 ] || fail "sweep.csv: $(cat "$work/sw/sweep.csv")"
 [ "$(grep -c ',ok,0,' "$work/sw/sweep.csv")" -eq 4 ] || fail "not 4 ok rows: $(cat "$work/sw/sweep.csv")"
-head -1 "$work/sw/sweep.csv" | grep -q '^contact.rolling_limit,seed,status,exit_code,wall_s,loop_s,forecast_s,message,.*surface_fit.angle_deg.*,expect:particles$' \
+head -1 "$work/sw/sweep.csv" | grep -q '^contact.rolling_limit,seed,status,exit_code,wall_s,loop_s,forecast_s,unsettled,message,.*surface_fit.angle_deg.*,expect:particles$' \
   || fail "sweep.csv header: $(head -1 "$work/sw/sweep.csv")"
 grep -q '^2.5,2,ok,' "$work/sw/sweep.csv" || fail "no row for 2.5, seed 2"
 # Each run's time loop and its own forecast of it, both numbers of seconds.
 [ "$(grep -Ec ',ok,0,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,' "$work/sw/sweep.csv")" -eq 4 ] || fail "no loop_s and forecast_s: $(cat "$work/sw/sweep.csv")"
+# settle_max 0.1 s ends each run's one settle before the criterion: named in the column.
+[ "$(grep -Ec ',ok,0,[0-9.e+-]+,[0-9.e+-]+,[0-9.e+-]+,settle,' "$work/sw/sweep.csv")" -eq 4 ] || fail "no unsettled settle: $(cat "$work/sw/sweep.csv")"
 grep -q '"runs"' "$work/sw/sweep.json" || fail "no sweep.json"
 
 # A rerun skips what is finished: only the run whose summary was taken away runs again.
@@ -101,7 +103,7 @@ grep -q 'contact.friction_particle: value "95 deg" refused' "$work/bad.txt" || f
 "$bin" sweep "$work/tiny.toml" --vary 'time_step.max_overlap=0.001,0.5' --out "$work/bu" > /dev/null 2> "$work/bu.txt"; rc=$?
 [ $rc -eq 3 ] || fail "sweep with a blow-up exited $rc, expected 3: $(cat "$work/bu.txt")"
 grep -q "; 1 not forecast: their check fails$" "$work/bu.txt" || fail "the blow-up's forecast: $(cat "$work/bu.txt")"
-grep -q '^0.001,1,failed,3,[0-9.e-]*,,,"run failed: blow-up at step' "$work/bu/sweep.csv" || fail "blow-up row: $(cat "$work/bu/sweep.csv")"
+grep -q '^0.001,1,failed,3,[0-9.e-]*,,,,"run failed: blow-up at step' "$work/bu/sweep.csv" || fail "blow-up row: $(cat "$work/bu/sweep.csv")"
 grep -q '^0.5,1,ok,0,' "$work/bu/sweep.csv" || fail "the run beside the blow-up: $(cat "$work/bu/sweep.csv")"
 
 # A failing expectation: exit 5 from run, with the value printed; the sweep records it.

@@ -34,7 +34,11 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 nlohmann::json fakeSummary(double angle, bool passed)
 {
-    return {{"timings", {{"wall_seconds", 1.5}}},
+    // A layered fill whose second and third layers ran to settle_max.
+    const nlohmann::json settle = {{{"phase", "settle layer 1"}, {"settled", true}},
+                                   {{"phase", "settle layer 2"}, {"settled", false}},
+                                   {{"phase", "settle layer 3"}, {"settled", false}}};
+    return {{"timings", {{"wall_seconds", 1.5}, {"settle", settle}}},
             {"run_time", {{"actual_s", 1.25}, {"forecast_s", 0.75}}},
             {"results", {{"particles", 200}, {"surface_fit", {{"angle_deg", angle}, {"method", "text is left out"}}},
                          {"walls", {{{"name", "bottom"}, {"normal_force_n_m", 12.5}, {"force_n_m", {0.25, -12.5}}}}}}},
@@ -124,10 +128,10 @@ TEST_CASE("the table: varied values, seed, outcome, every scalar result, expecta
     rows[1].message = "run failed: particle 7, step 12, \"overlap\"";
     const std::string csv = sweepCsv(vary, rows);
     const std::string header = csv.substr(0, csv.find('\n'));
-    CHECK(header == "contact.rolling_limit,seed,status,exit_code,wall_s,loop_s,forecast_s,message,particles,surface_fit.angle_deg,"
+    CHECK(header == "contact.rolling_limit,seed,status,exit_code,wall_s,loop_s,forecast_s,unsettled,message,particles,surface_fit.angle_deg,"
                     "walls.bottom.force_n_m.0,walls.bottom.force_n_m.1,walls.bottom.normal_force_n_m,expect:surface_fit.angle_deg");
-    CHECK(contains(csv, "\n0.5,1,ok,0,1.5,1.25,0.75,,200,24.25,0.25,-12.5,12.5,pass\n"));
-    CHECK(contains(csv, "\n2.5,1,failed,3,0.5,,,\"run failed: particle 7, step 12, \"\"overlap\"\"\",,,,,,\n"));
+    CHECK(contains(csv, "\n0.5,1,ok,0,1.5,1.25,0.75,settle layer 2; settle layer 3,,200,24.25,0.25,-12.5,12.5,pass\n"));
+    CHECK(contains(csv, "\n2.5,1,failed,3,0.5,,,,\"run failed: particle 7, step 12, \"\"overlap\"\"\",,,,,,\n"));
     const nlohmann::json j = sweepJson("f.toml", vary, rows);
     CHECK(j["runs"].size() == 2);
     CHECK(j["runs"][0]["values"]["contact.rolling_limit"] == 0.5);
@@ -136,6 +140,8 @@ TEST_CASE("the table: varied values, seed, outcome, every scalar result, expecta
     CHECK(j["runs"][1]["status"] == "failed");
     CHECK(j["runs"][0]["forecast_s"] == 0.75);
     CHECK(j["runs"][1]["loop_s"].is_null());
+    CHECK(j["runs"][0]["unsettled"] == nlohmann::json({"settle layer 2", "settle layer 3"}));
+    CHECK(j["runs"][1]["unsettled"] == nlohmann::json::array());
     CHECK(j["runs"][1]["message"] == rows[1].message);
 }
 

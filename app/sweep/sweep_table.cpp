@@ -129,6 +129,15 @@ double runTimeSeconds(const RunRecord& r, const char* key)
     return run_time.contains(key) && run_time[key].is_number() ? run_time[key].get<double>() : NAN;
 }
 
+std::vector<std::string> unsettledPhases(const RunRecord& r)
+{
+    std::vector<std::string> out;
+    if (!r.summary.is_object() || !r.summary.contains("timings") || !r.summary["timings"].contains("settle")) return out;
+    for (const nlohmann::json& phase : r.summary["timings"]["settle"])
+        if (!phase.value("settled", true)) out.push_back(phase.value("phase", std::string()));
+    return out;
+}
+
 std::vector<std::pair<std::string, nlohmann::json>> flattenResults(const nlohmann::json& results)
 {
     std::vector<std::pair<std::string, nlohmann::json>> out;
@@ -141,7 +150,7 @@ std::string sweepCsv(const std::vector<Vary>& vary, const std::vector<RunRecord>
     const Columns c = columnsOf(rows);
     std::vector<std::string> header;
     for (const Vary& v : vary) header.push_back(v.key);
-    for (const char* h : {"seed", "status", "exit_code", "wall_s", "loop_s", "forecast_s", "message"}) header.push_back(h);
+    for (const char* h : {"seed", "status", "exit_code", "wall_s", "loop_s", "forecast_s", "unsettled", "message"}) header.push_back(h);
     for (const std::string& k : c.results) header.push_back(k);
     for (const std::string& k : c.expects) header.push_back("expect:" + k);
     std::string out;
@@ -154,6 +163,7 @@ std::string sweepCsv(const std::vector<Vary>& vary, const std::vector<RunRecord>
         f.push_back(statusName(r.status));
         f.push_back(r.exit_code >= 0 ? std::to_string(r.exit_code) : "");
         for (const double s : {r.wall_s, runTimeSeconds(r, "actual_s"), runTimeSeconds(r, "forecast_s")}) f.push_back(cell(numberOrNull(s)));
+        f.push_back(fmt::format("{}", fmt::join(unsettledPhases(r), "; ")));
         f.push_back(r.message);
         std::map<std::string, nlohmann::json> res;
         if (!r.summary.is_null())
@@ -183,7 +193,8 @@ nlohmann::json sweepJson(const std::string& file, const std::vector<Vary>& vary,
         runs.push_back({{"values", values}, {"seed", r.run.seed}, {"dir", r.run.dir}, {"status", statusName(r.status)},
                         {"exit_code", r.exit_code >= 0 ? nlohmann::json(r.exit_code) : nlohmann::json(nullptr)},
                         {"wall_s", numberOrNull(r.wall_s)}, {"loop_s", numberOrNull(runTimeSeconds(r, "actual_s"))},
-                        {"forecast_s", numberOrNull(runTimeSeconds(r, "forecast_s"))}, {"message", r.message}, {"results", results},
+                        {"forecast_s", numberOrNull(runTimeSeconds(r, "forecast_s"))}, {"unsettled", unsettledPhases(r)},
+                        {"message", r.message}, {"results", results},
                         {"expectations", r.summary.is_null() ? nlohmann::json::array()
                                                              : r.summary.value("expectations", nlohmann::json::array())}});
     }

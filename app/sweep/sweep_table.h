@@ -33,6 +33,10 @@ RunRecord readRunFolder(const PlannedRun& run, const std::string& dir);
 /// (a run started without a forecast).
 double runTimeSeconds(const RunRecord& r, const char* key);
 
+/// The settle phases of the run that settle_max ended unsettled, by name ("settle layer 3"), from
+/// its summary.json `timings.settle`; none without a summary.
+std::vector<std::string> unsettledPhases(const RunRecord& r);
+
 /// The last line of a log that says what went wrong ("run failed: ...", "error: ..."), else its
 /// last non-empty line.
 std::string failureMessage(const std::string& log_text);
