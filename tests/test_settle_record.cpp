@@ -18,6 +18,16 @@ Particles row(int n)
     return p;
 }
 
+/// The holders' count and the bounds of their centres, m.
+void checkHolders(const EnergyHolders& h, int count, double x_min, double x_max, double y_min, double y_max)
+{
+    CHECK(h.count == count);
+    CHECK(h.x_min_m == x_min);
+    CHECK(h.x_max_m == x_max);
+    CHECK(h.y_min_m == y_min);
+    CHECK(h.y_max_m == y_max);
+}
+
 } // namespace
 
 TEST_CASE("energy holders: nothing moving names nobody")
@@ -38,18 +48,8 @@ TEST_CASE("energy holders: the fewest particles holding the share, the most ener
     CHECK(p.kineticEnergy(7) == doctest::Approx(2.0).epsilon(1e-12));
     CHECK(p.kineticEnergy(2) == doctest::Approx(2.0 / 3.0).epsilon(1e-12));
     // 2 of 2.667 J/m is 75 %: a 70 % share is particle 7's alone, 90 % takes both.
-    const EnergyHolders one = energyHolders(p, 0.7);
-    CHECK(one.count == 1);
-    CHECK(one.x_min_m == 7.0);
-    CHECK(one.x_max_m == 7.0);
-    CHECK(one.y_min_m == 3.5);
-    CHECK(one.y_max_m == 3.5);
-    const EnergyHolders both = energyHolders(p, 0.9);
-    CHECK(both.count == 2);
-    CHECK(both.x_min_m == 2.0);
-    CHECK(both.x_max_m == 7.0);
-    CHECK(both.y_min_m == 1.0);
-    CHECK(both.y_max_m == 3.5);
+    checkHolders(energyHolders(p, 0.7), 1, 7.0, 7.0, 3.5, 3.5);
+    checkHolders(energyHolders(p, 0.9), 2, 2.0, 7.0, 1.0, 3.5);
     // The whole of it: the particles at rest add nothing, so none of them is named.
     CHECK(energyHolders(p, 1.0).count == 2);
 }
@@ -60,12 +60,7 @@ TEST_CASE("energy holders: their bounds span every one of them, not the last tak
     p.vel[1] = Vec2(std::sqrt(6.0), 0.0);  // 3 J/m
     p.vel[5] = Vec2(0.0, 2.0);             // 2 J/m
     p.vel[8] = Vec2(std::sqrt(2.0), 0.0);  // 1 J/m, taken last
-    const EnergyHolders h = energyHolders(p, 1.0);
-    CHECK(h.count == 3);
-    CHECK(h.x_min_m == 1.0);
-    CHECK(h.x_max_m == 8.0);
-    CHECK(h.y_min_m == 0.5);
-    CHECK(h.y_max_m == 4.0);
+    checkHolders(energyHolders(p, 1.0), 3, 1.0, 8.0, 0.5, 4.0);
 }
 
 TEST_CASE("energy holders: of two equal energies, the lower index")
