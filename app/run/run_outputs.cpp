@@ -173,13 +173,16 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     if (janssen)
         results["janssen"] = {{"k0", janssen->k0}, {"c1_per_m", janssen->c1_per_m},
                               {"unit_weight_n_m3", janssen->unit_weight_n_m3}, {"bottom_pa", janssen->bottomPa()}};
-    // The settle phases' sums, in their order (the same additions as a running sum).
+    // The settle phases' sums, in their order (the same additions as a running sum), and the
+    // names of those settle_max ended: their length is what the forecast could not foresee.
     double settle_time_s = 0;
     int unsettled = 0;
+    std::string unsettled_note;
     nlohmann::json settle = nlohmann::json::array();
     for (const SettleRecord& r : settle_records_) {
         settle_time_s += r.duration_s;
         unsettled += !r.settled;
+        if (!r.settled) unsettled_note += (unsettled_note.empty() ? "" : ", ") + settlePhaseName(r.layer);
         settle.push_back(settleRecordJson(r, expectedSettleS(sc_.procedure)));
     }
     nlohmann::json timings = {
@@ -222,10 +225,6 @@ std::vector<ExpectOutcome> Runner::writeResults() const
     const std::string forecast = std::isfinite(clock_.forecast.wall_s)
                                      ? fmt::format(" (forecast {:.2g} s, longest {:.2g} s)", clock_.forecast.wall_s, clock_.forecast.longest_s)
                                      : "";
-    // A phase settle_max ended is named: its length is what the forecast could not foresee.
-    std::string unsettled_note;
-    for (const SettleRecord& r : settle_records_)
-        if (!r.settled) unsettled_note += (unsettled_note.empty() ? "" : ", ") + settlePhaseName(r.layer);
     if (!unsettled_note.empty()) unsettled_note = " (" + unsettled_note + " ended at settle_max, not settled)";
     if (!opt_.quiet)
         fmt::print("{}: {} particles, settled in {:.3f} s simulated{}, {:.1f} s wall{}, {:.3g} particle-steps/s; "
