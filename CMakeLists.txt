@@ -126,6 +126,7 @@ add_library(orehold_app STATIC
   app/run/rule_compare.cpp
   app/run/wall_results.cpp
   app/run/run_checkpoint.cpp
+  app/run/run_clock_check.cpp
   app/run/fill_state.cpp
   app/run/run_fill_state.cpp
   app/run/run_figures.cpp

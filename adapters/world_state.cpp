@@ -100,17 +100,46 @@ void writeWorldState(std::ostream& out, const World& w)
     put(out, w.energyBalance());
 }
 
-void readWorldState(std::istream& in, World& w, const std::string& source)
+namespace {
+
+/// The magic and the time, checked: the stream is then at the step count.
+double readHead(Reader& r)
+{
+    char magic[sizeof kMagic];
+    if (!r.in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
+        throw InputError(fmt::format("{}: not an orehold state file (or another version)", r.source));
+    const double t = r.get<double>();
+    if (!(t >= 0 && t <= kMaxStateTimeS))
+        throw InputError(fmt::format("{}: state time {} s out of range (allowed: 0 to {:g} s)", r.source, t, kMaxStateTimeS));
+    return t;
+}
+
+Reader readerAt(std::istream& in, const std::string& source)
 {
     const auto here = in.tellg();
     in.seekg(0, std::ios::end);
     Reader r{in, source, uint64_t(in.tellg())};
     in.seekg(here);
-    char magic[sizeof kMagic];
-    if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
-        throw InputError(fmt::format("{}: not an orehold state file (or another version)", source));
-    const double t = r.get<double>();
+    return r;
+}
+
+} // namespace
+
+double peekStateTime(std::istream& in, const std::string& source)
+{
+    const auto here = in.tellg();
+    Reader r = readerAt(in, source);
+    const double t = readHead(r);
+    in.seekg(here);
+    return t;
+}
+
+void readWorldState(std::istream& in, World& w, const std::string& source)
+{
+    Reader r = readerAt(in, source);
+    const double t = readHead(r);
     const int64_t step = r.get<int64_t>();
+    if (step < 0) throw InputError(fmt::format("{}: step count {} out of range (allowed: 0 and up)", source, step));
     const uint64_t n = r.get<uint64_t>();
     // As a World is made (and a run stops before its sink takes the last one): at least one particle,
     // and no more than bytes left. Found by fuzzing: 0, and UINT64_MAX, which getArray once took

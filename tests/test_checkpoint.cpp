@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "errors.h"
 #include "run/checkpoint_file.h"
+#include "run/pour.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
 #include "small_box.h"
@@ -36,22 +38,27 @@ RunOptions optionsFor(const fs::path& dir)
     return opt;
 }
 
+/// The checkpoint of a run of `scenario` (with `sets`) stopped at stop_s.
+std::string checkpointOf(const std::string& scenario, const std::vector<std::string>& sets, double stop_s)
+{
+    const fs::path dir = scratch("orehold_ckpt_good");
+    fs::remove_all(dir);
+    RunOptions opt = optionsFor(dir);
+    opt.stop_at_s = stop_s;
+    REQUIRE(Runner(loadScenario(scenario, sets), opt).run() == 130);
+    return slurp(dir / "checkpoint.bin");
+}
+
 /// A run of the small box stopped at 0.02 s: its folder holds a good checkpoint.
 const std::string& goodCheckpoint()
 {
-    static const std::string bytes = [] {
-        const fs::path dir = scratch("orehold_ckpt_good");
-        fs::remove_all(dir);
-        RunOptions opt = optionsFor(dir);
-        opt.stop_at_s = 0.02;
-        REQUIRE(Runner(loadScenario(kSmallBox, {}), opt).run() == 130);
-        return slurp(dir / "checkpoint.bin");
-    }();
+    static const std::string bytes = checkpointOf(kSmallBox, {}, 0.02);
     return bytes;
 }
 
-/// Resumes the small box (with `sets`) from `bytes`; returns the InputError's message, or "loaded".
-std::string resumeFrom(const std::string& bytes, const std::vector<std::string>& sets = {})
+/// Resumes `scenario` (with `sets`) from `bytes`; returns the InputError's message, or "loaded".
+std::string resumeFrom(const std::string& bytes, const std::vector<std::string>& sets = {},
+                       const std::string& scenario = kSmallBox)
 {
     const fs::path dir = scratch("orehold_ckpt_bad");
     fs::remove_all(dir);
@@ -59,7 +66,7 @@ std::string resumeFrom(const std::string& bytes, const std::vector<std::string>&
     spit(dir / "checkpoint.bin", bytes);
     std::string msg = "loaded";
     try {
-        Runner::resume(loadScenario(kSmallBox, sets), optionsFor(dir));
+        Runner::resume(loadScenario(scenario, sets), optionsFor(dir));
     } catch (const InputError& e) {
         msg = e.what();
     }
@@ -148,6 +155,65 @@ TEST_CASE("checkpoint: a sealed payload with impossible particles is refused (th
     CHECK(resumeFrom(sealCheckpoint(payload + "x", checkpointStamp(sc))).find("bytes left over") != std::string::npos);
 }
 
+TEST_CASE("checkpoint: a sealed run clock with a counter or an awaited time out of range is refused, naming it")
+{
+    // Sealed as valid, as a faulty build or the fuzzer would: the clock is the payload's first bytes.
+    struct Run {
+        std::string scenario;
+        std::vector<std::string> sets;
+        double stop_s;
+        std::string payload;
+    };
+    Run box{kSmallBox, {}, 0.02, {}};
+    Run layers{kSmallBox, {"particles.fill=\"layers\"", "particles.layers=2", "expect=[]"}, 0.02, {}};
+    Run pour{std::string(OREHOLD_SOURCE_DIR) + "/scenarios/hold/pour_and_trim.toml", {}, 0.05, {}};  // pouring, one trim
+    for (Run* r : {&box, &layers, &pour}) {
+        r->payload = checkpointOf(r->scenario, r->sets, r->stop_s).substr(kHeader);
+        REQUIRE(resumeFrom(sealCheckpoint(r->payload, checkpointStamp(loadScenario(r->scenario, r->sets))), r->sets, r->scenario) == "loaded");
+    }
+    const auto with = [](const Run& r, size_t at, auto v) {
+        std::string p = r.payload;
+        std::memcpy(p.data() + at, &v, sizeof v);
+        return resumeFrom(sealCheckpoint(p, checkpointStamp(loadScenario(r.scenario, r.sets))), r.sets, r.scenario);
+    };
+    const auto refused = [&](const Run& r, size_t at, auto v, const std::string& says) {
+        const std::string msg = with(r, at, v);
+        CHECK_MESSAGE(msg.find("checkpoint.bin: run clock: " + says) != std::string::npos, std::string(msg + " (wanted: " + says + ")"));
+    };
+    // Counters: each list's own length at most.
+    CHECK(with(layers, offsetof(RunClock, layers_added), int32_t(2)) == "loaded");
+    refused(layers, offsetof(RunClock, layers_added), int32_t(3), "layers_added = 3 out of range (allowed: 1 to 2)");
+    refused(box, offsetof(RunClock, layers_added), int32_t(0), "layers_added = 0 out of range (allowed: 1 to 1)");
+    CHECK(with(pour, offsetof(RunClock, trims_done), int32_t(1)) == "loaded");
+    refused(pour, offsetof(RunClock, trims_done), int32_t(2), "trims_done = 2 out of range (allowed: 0 to 1)");
+    refused(box, offsetof(RunClock, trims_done), int32_t(-1), "trims_done = -1 out of range (allowed: 0 to 0)");
+    refused(box, offsetof(RunClock, frames), int32_t(-1), "frames = -1 out of range");
+    refused(box, offsetof(RunClock, pour) + offsetof(PourState, done), int32_t(3), "pour.done = 3 out of range (allowed: 0 to 2)");
+    refused(pour, offsetof(RunClock, pour) + offsetof(PourState, idle_batches), int32_t(kBlockedBatches),
+            fmt::format("pour.idle_batches = {} out of range (allowed: 0 to {})", kBlockedBatches, kBlockedBatches - 1));
+    // Times: started by now; awaited within an interval of now (NaN or far off: waited for forever).
+    refused(box, offsetof(RunClock, phase_start_s), double(NAN), "phase_start_s = nan out of range (allowed: 0 to 0.02");
+    refused(box, offsetof(RunClock, phase_start_s), 1.0, "phase_start_s = 1 out of range");
+    refused(box, offsetof(RunClock, t0_s), 0.5, "t0_s = 0.5 out of range");
+    refused(box, offsetof(RunClock, phase), Phase::main, "t0_s = nan out of range");  // events timed from no end of fill
+    CHECK(with(box, offsetof(RunClock, next_check_s), 0.02) == "loaded");
+    for (double far : {1e300, -1e300, double(INFINITY), double(NAN)}) {
+        refused(box, offsetof(RunClock, next_check_s), far, "next_check_s = ");
+        refused(box, offsetof(RunClock, next_series_s), far, "next_series_s = ");
+        refused(box, offsetof(RunClock, next_frame_s), far, "next_frame_s = ");
+        refused(pour, offsetof(RunClock, pour) + offsetof(PourState, next_batch_s), far, "pour.next_batch_s = ");
+    }
+    // checkpoint_every = 0 (the small box's): the time is never awaited, any number will do.
+    CHECK(with(box, offsetof(RunClock, next_checkpoint_s), 1e300) == "loaded");
+    refused(box, offsetof(RunClock, next_checkpoint_s), double(NAN), "next_checkpoint_s = nan out of range");
+    // The state's own clock: a time at which a step still moves it, a step count from 0.
+    const size_t state_at = sizeof(RunClock) + 8 + 16;  // after the settle records (none yet) and the state's magic
+    std::string msg = with(box, state_at, double(NAN));
+    CHECK_MESSAGE(msg.find("state time nan s out of range (allowed: 0 to 1e+09 s)") != std::string::npos, msg);
+    msg = with(box, state_at + 8, int64_t(-1));
+    CHECK_MESSAGE(msg.find("step count -1 out of range") != std::string::npos, msg);
+}
+
 TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions/checkpoint, as fuzz/fuzz_checkpoint.cpp)")
 {
     const ScenarioDef sc = loadScenario(kSmallBox, {});
@@ -187,4 +253,109 @@ TEST_CASE("checkpoint: a state without particles, or with more than its bytes ca
     std::stringstream patched(bytes);
     CHECK_THROWS_WITH_AS(readWorldState(patched, again, "state"), doctest::Contains("state: particle count 18446744073709551615 out of range"),
                          InputError);
+}
+
+namespace {
+
+/// Where the parts of a saved state begin, from its own counts (writeWorldState's order).
+struct StateLayout {
+    size_t vel = 0, shape = 0, shapes = 0, particle_contacts = 0, wall_contacts = 0, energy = 0;
+};
+
+StateLayout layoutOf(const std::string& s)
+{
+    size_t at = 16 + 8 + 8 + 8;  // magic, time, step, n
+    const auto array = [&](size_t bytes_each) {
+        const size_t begin = at;
+        uint64_t count = 0;
+        std::memcpy(&count, s.data() + at, sizeof count);
+        at += 8 + count * bytes_each;
+        return begin;
+    };
+    StateLayout l;
+    array(sizeof(Vec2));  // pos
+    l.vel = array(sizeof(Vec2));
+    array(sizeof(Vec2));  // force
+    for (int k = 0; k < 6; ++k) array(sizeof(double));  // angle, omega, torque, radius, mass, inertia
+    array(sizeof(uint8_t)), array(sizeof(uint16_t));     // locked, contact_count
+    l.shape = array(sizeof(int32_t));
+    l.shapes = array(sizeof(PolygonShape));
+    array(sizeof(uint8_t));  // material
+    l.particle_contacts = array(sizeof(Contact));
+    l.wall_contacts = array(sizeof(WallContact));
+    l.energy = at;
+    REQUIRE(at + sizeof(EnergyBalance) == s.size());
+    return l;
+}
+
+/// readWorldState's refusal of `bytes` into a world of `sc`, or "loaded".
+std::string stateRefusal(const ScenarioDef& sc, const std::string& bytes)
+{
+    World w(sc.world, scenarioParticles(sc), containerWalls(sc));
+    std::stringstream in(bytes);
+    try {
+        readWorldState(in, w, "state");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "loaded";
+}
+
+template <class T>
+std::string patchedAt(std::string bytes, size_t at, const T& v)
+{
+    std::memcpy(bytes.data() + at, &v, sizeof v);
+    return bytes;
+}
+
+} // namespace
+
+TEST_CASE("state: each of the reader's checks refuses its own corruption, by name")
+{
+    const ScenarioDef sc = loadScenario(kSmallBox, {});
+    World w(sc.world, scenarioParticles(sc), containerWalls(sc));
+    while (w.time() < 0.3) w.step();  // fallen: particle pairs and wall contacts in the lists
+    std::stringstream out;
+    writeWorldState(out, w);
+    const std::string good = out.str();
+    const StateLayout at = layoutOf(good);
+    const uint64_t n = w.particles().size();
+    REQUIRE(!w.contacts().particle.empty());
+    REQUIRE(!w.contacts().wall.empty());
+    REQUIRE(stateRefusal(sc, good) == "loaded");
+    const auto refused = [&](const std::string& bytes, const std::string& says) {
+        const std::string msg = stateRefusal(sc, bytes);
+        CHECK_MESSAGE((msg.rfind("state: ", 0) == 0 && msg.find(says) != std::string::npos), std::string(msg + " (wanted: " + says + ")"));
+    };
+    refused(patchedAt(good, 0, 'x'), "not an orehold state file");
+    refused(good.substr(0, 20), "truncated state file");
+    refused(patchedAt(good, at.vel, n + 1), fmt::format("vel has {} entries, expected {}", n + 1, n));
+    refused(patchedAt(good, at.shape + 8, int32_t(0)), "particle 0: shape index out of range");  // no polygon 0 among discs
+    const size_t pc = at.particle_contacts + 8, wc = at.wall_contacts + 8;  // each list's first contact
+    const Contact& c0 = w.contacts().particle[0];
+    const std::string pair = fmt::format("contact ({}, {}): corrupt flags or spring", c0.i, c0.j);
+    refused(patchedAt(good, pc + offsetof(Contact, touching), uint8_t(2)), pair);
+    refused(patchedAt(good, pc + offsetof(Contact, sliding), uint8_t(2)), pair);
+    refused(patchedAt(good, pc + offsetof(Contact, points), uint8_t(3)), pair);
+    refused(patchedAt(good, pc + offsetof(Contact, xi), double(NAN)), pair);
+    refused(patchedAt(good, pc + offsetof(Contact, xi) + 8, double(INFINITY)), pair);
+    refused(patchedAt(good, wc + offsetof(Contact, touching), uint8_t(2)), "corrupt flags or spring");
+    refused(patchedAt(good, pc + offsetof(Contact, i), int32_t(-1)), "contact with a particle out of range");
+    refused(patchedAt(good, pc + offsetof(Contact, j), int32_t(n)), "contact with a particle out of range");
+    refused(patchedAt(good, wc + offsetof(Contact, i), int32_t(n)), "wall contact out of range");
+    refused(patchedAt(good, wc + offsetof(Contact, j), int32_t(w.walls().size())), "wall contact out of range");
+    refused(patchedAt(good, at.energy, double(NAN)), "energy balance not finite");
+    refused(patchedAt(good, at.energy + sizeof(EnergyBalance) - 8, double(-INFINITY)), "energy balance not finite");
+
+    // Polygons: an outline of 2 vertices, or of one not finite.
+    const ScenarioDef poly = loadScenario(std::string(OREHOLD_SOURCE_DIR) + "/scenarios/shapes/static_polygons.toml", {"particles.count=50"});
+    std::stringstream saved;
+    writeWorldState(saved, World(poly.world, scenarioParticles(poly), containerWalls(poly)));
+    const std::string outlines = saved.str();
+    const size_t first = layoutOf(outlines).shapes + 8;
+    REQUIRE(stateRefusal(poly, outlines) == "loaded");
+    CHECK(stateRefusal(poly, patchedAt(outlines, first + offsetof(PolygonShape, count), int32_t(2))).find("polygon with 2 vertices") !=
+          std::string::npos);
+    CHECK(stateRefusal(poly, patchedAt(outlines, first + offsetof(PolygonShape, v), double(NAN))).find("or a non-finite one") !=
+          std::string::npos);
 }

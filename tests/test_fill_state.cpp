@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <cstddef>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -136,6 +138,28 @@ TEST_CASE("fill state: a fill of another scenario is refused, naming the key tha
     CHECK_MESSAGE(friction.find("contact.friction_particle") != std::string::npos, friction);
     // After the fill anything goes: another window, another title, no pictures.
     CHECK(refusal({"sensors.window=\"0.02 s\"", "title=\"another\"", "output.vtk=false"}) == "ran");
+}
+
+TEST_CASE("fill state: a sealed fill whose run clock awaits a time that never comes is refused, naming it")
+{
+    // The payload: the fill's scenario as a string (its length, its bytes), then the run clock.
+    const std::string file = slurp(staticFill() / kFillStateFile);
+    std::string payload = file.substr(kCheckpointHeaderBytes);
+    uint64_t stamp_bytes = 0;
+    std::memcpy(&stamp_bytes, payload.data(), sizeof stamp_bytes);
+    const double never = 1e300;
+    std::memcpy(payload.data() + 8 + stamp_bytes + offsetof(RunClock, next_series_s), &never, sizeof never);
+    const fs::path bad = freshDir("orehold_fill_bad_clock");
+    fs::create_directories(bad);
+    std::ofstream(bad / kFillStateFile, std::ios::binary)
+        << sealCheckpoint(payload, {checkpointLayout(), fnv1a64(payload.substr(8, stamp_bytes))});
+    std::string msg = "ran";
+    try {
+        run(freshDir("orehold_fill_from_bad"), with(kLayers, {kTilt, startFrom(bad)}));
+    } catch (const InputError& e) {
+        msg = e.what();
+    }
+    CHECK_MESSAGE(msg.find("fill_state.bin: run clock: next_series_s = 1e+300 out of range") != std::string::npos, msg);
 }
 
 TEST_CASE("fill state: a missing file is refused when the scenario is read, naming the key")

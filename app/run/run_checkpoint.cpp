@@ -63,6 +63,7 @@ void Runner::readCheckpoint()
     clock_ = r.get<RunClock>();
     if (int32_t(clock_.phase) < 0 || clock_.phase > Phase::done) throw InputError(fmt::format("{}: bad run phase", path));
     settle_records_ = r.getRecords<SettleRecord>();
+    checkClock(path, peekStateTime(r.in, path));
     // Events first: walls removed or tilted by then must be so before the contacts are restored.
     if (!std::isnan(clock_.t0_s)) applyEvents(clock_.t0_s);
     readWorldState(r.in, *world_, path);

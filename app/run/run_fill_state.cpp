@@ -54,6 +54,7 @@ void Runner::startFromFill()
     }
     clock_ = r.get<RunClock>();
     if (clock_.phase != Phase::fill || std::isnan(clock_.t0_s)) throw InputError(fmt::format("{}: not a fill state", path));
+    checkClock(path, peekStateTime(r.in, path));
     readWorldState(r.in, *world_, path);
     const std::string columns = r.getString();
     std::string rows = r.getString();

@@ -123,6 +123,9 @@ private:
     void writePage() const;
     void writeCheckpoint() const;
     void readCheckpoint();
+    /// Refuses a clock read back (checkpoint.bin, fill_state.bin) whose counters or awaited times
+    /// are out of range for this run at its state's time t_s (run_clock_check.cpp).
+    void checkClock(const std::string& path, double t_s) const;
     /// fill_state.bin in the run folder (run/fill_state.h), at the end of the fill.
     void writeFillState() const;
     /// Instead of filling: the state procedure.start_from names, then beginMain at its t0.
