@@ -2,6 +2,7 @@
 // (VTK's own reader checks the .vtp files in tests/vtk_readback.py.)
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
@@ -165,6 +166,35 @@ TEST_CASE("outputs: CSV tables have a row per particle and per wall bin, and val
     CHECK(table.rowCount() == 2);
     CHECK(table.str() == "t_s,kinetic_j_m\n0.5,0.001\n1,0.10000000000000001\n");
     CHECK_THROWS_AS(table.addRow({1.0}), std::invalid_argument);
+}
+
+TEST_CASE("outputs: a table's saved rows come back only whole (columnValues reads them without looking)")
+{
+    CsvTable saved({"t_s", "kinetic_j_m"});
+    saved.addRow({0.5, 1e-3});
+    saved.addRow({1.0, NAN});
+    CsvTable back({"t_s", "kinetic_j_m"});
+    back.restoreRows(saved.rows(), 2, "ckpt: series");
+    CHECK(back.str() == saved.str());
+    CHECK(back.columnValues()[0] == std::vector<double>{0.5, 1.0});
+    const auto refusal = [](const std::string& rows, size_t count) {
+        CsvTable t({"t_s", "kinetic_j_m"});
+        try {
+            t.restoreRows(rows, count, "ckpt: series");
+        } catch (const InputError& e) {
+            CHECK(t.rowCount() == 0);  // left as it was
+            return std::string(e.what());
+        }
+        return std::string("restored");
+    };
+    CHECK(refusal("0.5,0.001\n", 1) == "restored");
+    CHECK(refusal("0.5,0.001\n", 2) == "ckpt: series: saved row 2 is not 2 numbers separated by commas");  // past the end
+    CHECK(refusal("0.5,0.001\n", 6) == "ckpt: series: 6 rows saved in 10 bytes");
+    CHECK(refusal("0.5,0.001\n1,2\n", 1) == "ckpt: series: bytes after the 1 rows saved");
+    CHECK(refusal("0.5;0.001\n", 1) == "ckpt: series: saved row 1 is not 2 numbers separated by commas");
+    CHECK(refusal("0.5,x\n", 1) == "ckpt: series: saved row 1 is not 2 numbers separated by commas");
+    CHECK(refusal("0.5,0.001,3\n", 1) == "ckpt: series: saved row 1 is not 2 numbers separated by commas");
+    CHECK(refusal("0.5,0.001", 1) == "ckpt: series: saved row 1 is not 2 numbers separated by commas");
 }
 
 TEST_CASE("outputs: the atomic writer leaves the whole file and no temporary")

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "errors.h"
 #include "run/runner.h"
 #include "run/shift_detector.h"
 #include "scenario/scenario.h"
@@ -93,6 +95,35 @@ TEST_CASE("moved mass: weighted by mass, relative to the container's rigid motio
     CHECK(d.movedFraction() == doctest::Approx(0.75));
 }
 
+
+TEST_CASE("the detector's saved state loads for as many particles as it holds positions, and only then")
+{
+    const std::vector<Vec2> ref = {Vec2(0.1, 0.0), Vec2(0.3, 0.0), Vec2(0.5, 0.0)};
+    const auto saved = [](const ShiftDetector& d) {
+        std::stringstream s;
+        d.save(s);
+        return s.str();
+    };
+    const auto loads = [](const std::string& bytes, size_t particles) {
+        std::stringstream in(bytes);
+        ShiftDetector d;
+        try {
+            d.load(in, "ckpt", bytes.size(), particles);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    ShiftDetector started;
+    started.start(0.0, ref, {4e-3, 4e-3, 4e-3}, {1.0, 1.0, 1.0}, ContainerPose{});
+    CHECK(loads(saved(started), 3) == "loaded");
+    // Fewer particles than positions: remove() would read past the sink's flags.
+    CHECK(loads(saved(started), 2) == "ckpt: shift detector: 3 reference positions for 2 particles (started)");
+    CHECK(loads(saved(ShiftDetector()), 3) == "loaded");
+    std::string unstarted = saved(started);
+    std::memset(unstarted.data(), 0, sizeof(int64_t));  // State::started, its first field
+    CHECK(loads(unstarted, 3) == "ckpt: shift detector: 3 reference positions for 3 particles (not started)");
+}
 TEST_CASE("the detector on a turning container: a layer that starts to slide at t_on is found when it has moved the limit")
 {
     // 100 particles of radius 4 mm (median diameter 8 mm, limit 4 mm) in a container turning at

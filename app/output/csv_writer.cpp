@@ -5,6 +5,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "errors.h"
+
 namespace oh {
 
 namespace {
@@ -67,6 +69,24 @@ void CsvTable::addRow(const std::vector<double>& values)
     for (size_t k = 0; k < values.size(); ++k) fmt::format_to(out, k ? ",{:.17g}" : "{:.17g}", values[k]);
     body_ += '\n';
     ++rows_;
+}
+
+void CsvTable::restoreRows(std::string rows, size_t count, const std::string& source)
+{
+    const auto refuse = [&](const std::string& why) { return InputError(fmt::format("{}: {}", source, why)); };
+    if (count > rows.size() / 2) throw refuse(fmt::format("{} rows saved in {} bytes", count, rows.size()));  // a row is 2 bytes at least
+    const char* c = rows.c_str();
+    const char* const end = c + rows.size();
+    for (size_t r = 0; r < count; ++r)
+        for (size_t k = 0; k < columns_.size(); ++k) {
+            char* after = nullptr;
+            std::strtod(c, &after);
+            if (after == c || after == end || *after != (k + 1 < columns_.size() ? ',' : '\n'))
+                throw refuse(fmt::format("saved row {} is not {} numbers separated by commas", r + 1, columns_.size()));
+            c = after + 1;
+        }
+    if (c != end) throw refuse(fmt::format("bytes after the {} rows saved", count));
+    body_ = std::move(rows), rows_ = count;
 }
 
 std::vector<std::vector<double>> CsvTable::columnValues() const

@@ -31,9 +31,11 @@ public:
     std::vector<std::vector<double>> columnValues() const;
     /// The header line and every row.
     std::string str() const;
-    /// The rows alone, and putting them back (checkpoints carry the series written so far).
+    /// The rows alone, and putting them back (checkpoints carry the series written so far). Throws
+    /// InputError naming `source` unless `rows` holds `count` rows of a number per column, as
+    /// addRow writes them: columnValues reads them back without looking.
     const std::string& rows() const { return body_; }
-    void restoreRows(std::string rows, size_t count) { body_ = std::move(rows), rows_ = count; }
+    void restoreRows(std::string rows, size_t count, const std::string& source);
 
 private:
     std::vector<std::string> columns_;

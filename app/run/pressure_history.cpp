@@ -175,7 +175,7 @@ void PressureHistory::load(std::istream& in, const std::string& source, size_t b
     if (bytes > bytes_left) throw truncated();
     std::string body(bytes, '\0');
     if (!in.read(body.data(), std::streamsize(bytes))) throw truncated();
-    table_.restoreRows(std::move(body), rows);
+    table_.restoreRows(std::move(body), rows, source + ": pressure history");
     uint8_t started = 0;
     get(started), get(from_s_);
     started_ = started != 0;

@@ -69,7 +69,7 @@ void Runner::readCheckpoint()
     readWorldState(r.in, *world_, path);
     sensors_->load(r.in, path);
     std::string rows = r.getString();
-    series_.restoreRows(std::move(rows), r.get<uint64_t>());
+    series_.restoreRows(std::move(rows), r.get<uint64_t>(), path + ": series");
     const uint64_t frames = r.get<uint64_t>();
     if (frames > payload.size()) throw r.truncated();
     for (uint64_t k = 0; k < frames; ++k) {
@@ -77,7 +77,7 @@ void Runner::readCheckpoint()
         frame_files_.emplace_back(t, r.getString());
     }
     fill_profile_ = getProfile(r);
-    shift_.load(r.in, path, payload.size() - size_t(r.in.tellg()));
+    shift_.load(r.in, path, payload.size() - size_t(r.in.tellg()), world_->particles().size());
     if (history_) history_->load(r.in, path, payload.size() - size_t(r.in.tellg()));
     if (uint64_t(r.in.tellg()) != payload.size()) throw InputError(fmt::format("{}: checkpoint has bytes left over", path));
 }

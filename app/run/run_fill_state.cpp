@@ -60,7 +60,7 @@ void Runner::startFromFill()
     std::string rows = r.getString();
     const uint64_t count = r.get<uint64_t>();
     // The fill's rows when this run's series has the same columns; else the series begins after the fill.
-    if (columns == joined(series_.columns())) series_.restoreRows(std::move(rows), count);
+    if (columns == joined(series_.columns())) series_.restoreRows(std::move(rows), count, path + ": series");
     fill_profile_ = getProfile(r);
     if (r.left() != 0) throw InputError(fmt::format("{}: fill state has bytes left over", path));
     // This run's own cost from here on; the fill's is in the summary of the run that made it.

@@ -81,12 +81,15 @@ void ShiftDetector::save(std::ostream& out) const
     out.write(reinterpret_cast<const char*>(ref_.data()), std::streamsize(n * sizeof(Vec2)));
 }
 
-void ShiftDetector::load(std::istream& in, const std::string& source, size_t bytes_left)
+void ShiftDetector::load(std::istream& in, const std::string& source, size_t bytes_left, size_t particles)
 {
     uint64_t n = 0;
     if (!in.read(reinterpret_cast<char*>(&s_), sizeof s_) || !in.read(reinterpret_cast<char*>(&n), sizeof n) ||
         n > bytes_left / sizeof(Vec2))
         throw InputError(fmt::format("{}: checkpoint data ends early (shift detector)", source));
+    if (n != (s_.started != 0 ? particles : 0))
+        throw InputError(fmt::format("{}: shift detector: {} reference positions for {} particles ({})", source, n, particles,
+                                     s_.started != 0 ? "started" : "not started"));
     ref_.resize(n);
     if (!in.read(reinterpret_cast<char*>(ref_.data()), std::streamsize(n * sizeof(Vec2))))
         throw InputError(fmt::format("{}: checkpoint data ends early (shift detector)", source));

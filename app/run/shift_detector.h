@@ -72,8 +72,9 @@ public:
     /// Bytes of the plain state save() writes before the positions (the checkpoint's layout stamp).
     static size_t stateBytes() { return sizeof(State); }
     void save(std::ostream& out) const;
-    /// Reads what save() wrote; a bad count throws InputError naming `source`.
-    void load(std::istream& in, const std::string& source, size_t bytes_left);
+    /// Reads what save() wrote for a world of `particles`; a bad count throws InputError naming
+    /// `source`: once started, the reference holds a position per particle (remove() reads them).
+    void load(std::istream& in, const std::string& source, size_t bytes_left, size_t particles);
 
 private:
     struct State { // plain data, saved as bytes
