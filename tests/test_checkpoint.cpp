@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "errors.h"
+#include "fuzz/checkpoint_cases.h"
 #include "run/checkpoint_file.h"
 #include "run/pour.h"
 #include "run/runner.h"
@@ -157,20 +158,20 @@ TEST_CASE("checkpoint: a sealed payload with impossible particles is refused (th
 
 TEST_CASE("checkpoint: a sealed run clock with a counter or an awaited time out of range is refused, naming it")
 {
-    // Sealed as valid, as a faulty build or the fuzzer would: the clock is the payload's first bytes.
+    // Sealed as valid, as a faulty build or the fuzzer would (its runs): the clock is the payload's first bytes.
     struct Run {
         std::string scenario;
         std::vector<std::string> sets;
-        double stop_s;
         std::string payload;
     };
-    Run box{kSmallBox, {}, 0.02, {}};
-    Run layers{kSmallBox, {"particles.fill=\"layers\"", "particles.layers=2", "expect=[]"}, 0.02, {}};
-    Run pour{std::string(OREHOLD_SOURCE_DIR) + "/scenarios/hold/pour_and_trim.toml", {}, 0.05, {}};  // pouring, one trim
-    for (Run* r : {&box, &layers, &pour}) {
-        r->payload = checkpointOf(r->scenario, r->sets, r->stop_s).substr(kHeader);
-        REQUIRE(resumeFrom(sealCheckpoint(r->payload, checkpointStamp(loadScenario(r->scenario, r->sets))), r->sets, r->scenario) == "loaded");
+    std::vector<Run> runs;
+    for (const FuzzCheckpointCase& c : fuzzCheckpointCases()) {
+        Run r{std::string(OREHOLD_SOURCE_DIR) + "/scenarios/" + c.scenario, c.sets, {}};
+        r.payload = checkpointOf(r.scenario, r.sets, c.stop_s).substr(kHeader);
+        REQUIRE(resumeFrom(sealCheckpoint(r.payload, checkpointStamp(loadScenario(r.scenario, r.sets))), r.sets, r.scenario) == "loaded");
+        runs.push_back(r);
     }
+    const Run &box = runs[0], &layers = runs[1], &pour = runs[2];  // the small box, in two layers, a pour with a trim
     const auto with = [](const Run& r, size_t at, auto v) {
         std::string p = r.payload;
         std::memcpy(p.data() + at, &v, sizeof v);
@@ -216,14 +217,17 @@ TEST_CASE("checkpoint: a sealed run clock with a counter or an awaited time out 
 
 TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions/checkpoint, as fuzz/fuzz_checkpoint.cpp)")
 {
-    const ScenarioDef sc = loadScenario(kSmallBox, {});
     int files = 0;
     for (const auto& e : fs::directory_iterator(std::string(OREHOLD_SOURCE_DIR) + "/tests/fuzz_regressions/checkpoint")) {
         const std::string input = slurp(e.path());
         REQUIRE(!input.empty());
-        // First byte odd: the rest is a payload, sealed as valid for the scenario (the fuzz target's rule).
-        const std::string bytes = input[0] & 1 ? sealCheckpoint(input.substr(1), checkpointStamp(sc)) : input.substr(1);
-        CHECK_MESSAGE(resumeFrom(bytes) != "loaded", e.path().string());
+        // The first byte picks the run and whether the rest is sealed as valid for it (the fuzz target's rule).
+        const FuzzCheckpointCase& c = fuzzCheckpointCase(uint8_t(input[0]));
+        const std::string scenario = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/" + c.scenario;
+        const std::string bytes = fuzzInputSealed(uint8_t(input[0]))
+                                      ? sealCheckpoint(input.substr(1), checkpointStamp(loadScenario(scenario, c.sets)))
+                                      : input.substr(1);
+        CHECK_MESSAGE(resumeFrom(bytes, c.sets, scenario) != "loaded", e.path().string());
         ++files;
     }
     CHECK(files >= 1);
