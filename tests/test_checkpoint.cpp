@@ -192,6 +192,7 @@ TEST_CASE("checkpoint: a sealed run clock with a counter or an awaited time out 
     refused(box, offsetof(RunClock, pour) + offsetof(PourState, done), int32_t(3), "pour.done = 3 out of range (allowed: 0 to 2)");
     refused(pour, offsetof(RunClock, pour) + offsetof(PourState, idle_batches), int32_t(kBlockedBatches),
             fmt::format("pour.idle_batches = {} out of range (allowed: 0 to {})", kBlockedBatches, kBlockedBatches - 1));
+    refused(pour, offsetof(RunClock, pour) + offsetof(PourState, mass_kg_m), double(NAN), "pour.mass_kg_m = nan out of range");
     // Times: started by now; awaited within an interval of now (NaN or far off: waited for forever).
     refused(box, offsetof(RunClock, phase_start_s), double(NAN), "phase_start_s = nan out of range (allowed: 0 to 0.02");
     refused(box, offsetof(RunClock, phase_start_s), 1.0, "phase_start_s = 1 out of range");

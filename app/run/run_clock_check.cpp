@@ -40,6 +40,8 @@ void Runner::checkClock(const std::string& path, double t) const
         next("pour.next_batch_s", clock_.pour.next_batch_s,
              pourBatchInterval(sc_.pour, sc_.world.gravity_m_s2.norm(), largestRadius(sc_.sizes)));
         refuse("pour.idle_batches", clock_.pour.idle_batches, 0, kBlockedBatches - 1);
+        // NaN poured so far: no particle ever falls due, and the pour never ends.
+        refuse("pour.mass_kg_m", clock_.pour.mass_kg_m, 0, DBL_MAX);
     }
     refuse("pour.done", clock_.pour.done, 0, 2);
 }
