@@ -140,7 +140,7 @@ TEST_CASE("fill state: a fill of another scenario is refused, naming the key tha
     CHECK(refusal({"sensors.window=\"0.02 s\"", "title=\"another\"", "output.vtk=false"}) == "ran");
 }
 
-TEST_CASE("fill state: a sealed fill whose run clock awaits a time that never comes is refused, naming it")
+TEST_CASE("fill state: a sealed fill whose run clock awaits a time that never comes, or whose scenario record is garbled, is refused")
 {
     // The payload: the fill's scenario as a string (its length, its bytes), then the run clock.
     const std::string file = slurp(staticFill() / kFillStateFile);
@@ -160,6 +160,17 @@ TEST_CASE("fill state: a sealed fill whose run clock awaits a time that never co
         msg = e.what();
     }
     CHECK_MESSAGE(msg.find("fill_state.bin: run clock: next_series_s = 1e+300 out of range") != std::string::npos, msg);
+
+    // Its record of the scenario garbled: refused as input, not an internal error.
+    payload[8] = 'x';
+    std::ofstream(bad / kFillStateFile, std::ios::binary | std::ios::trunc) << sealCheckpoint(payload, {checkpointLayout(), 0});
+    msg = "ran";
+    try {
+        run(freshDir("orehold_fill_from_bad"), with(kLayers, {kTilt, startFrom(bad)}));
+    } catch (const InputError& e) {
+        msg = e.what();
+    }
+    CHECK_MESSAGE(msg.find("fill_state.bin: not a fill state (its record of the scenario is not JSON)") != std::string::npos, msg);
 }
 
 TEST_CASE("fill state: a missing file is refused when the scenario is read, naming the key")

@@ -44,7 +44,9 @@ void Runner::startFromFill()
     const std::string payload = openCheckpointFile(path, {checkpointLayout(), 0},
                                                    fmt::format("{}: procedure.start_from: cannot read {}", sc_.file, path));
     PayloadReader r{std::istringstream(payload), path, payload.size()};
-    const std::string diff = differences(nlohmann::json::parse(r.getString()), fillStamp(sc_));
+    const nlohmann::json fill = nlohmann::json::parse(r.getString(), nullptr, false);
+    if (fill.is_discarded()) throw InputError(fmt::format("{}: not a fill state (its record of the scenario is not JSON)", path));
+    const std::string diff = differences(fill, fillStamp(sc_));
     if (!diff.empty()) {
         std::vector<std::string> free;
         for (const char* const* k = kAfterFillKeys; *k; ++k) free.push_back(std::string(*k + 1));
