@@ -24,8 +24,7 @@ void Runner::checkClock(const std::string& path, double t) const
         if (every_s > 0) refuse(key, v, t - every_s - dt, t + every_s + dt);
         else refuse(key, v, -DBL_MAX, DBL_MAX);  // never waited for: any number
     };
-    const int layers = sc_.fill.method == FillMethod::layers ? std::min<int>(sc_.fill.layers, int(all_sites_.size())) : 1;
-    refuse("layers_added", clock_.layers_added, 1, std::max(layers, 1));
+    refuse("layers_added", clock_.layers_added, 1, sc_.fill.method == FillMethod::layers ? std::max(fillLayers(), 1) : 1);
     refuse("trims_done", clock_.trims_done, 0, double(trims_.size()));
     refuse("frames", clock_.frames, 0, INT32_MAX - 1);
     refuse("phase_start_s", clock_.phase_start_s, 0, t + dt);

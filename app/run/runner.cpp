@@ -80,7 +80,7 @@ Runner::Runner(ScenarioDef scenario, RunOptions opt, bool fresh)
     sc_.world.threads = opt_.threads;
     sc_.world.energy_balance = sc_.output.energy;
     const bool layered = sc_.fill.method == FillMethod::layers;
-    const int layers = std::min<int>(sc_.fill.layers, int(all_sites_.size()));
+    const int layers = fillLayers();
     if (sc_.fill.method == FillMethod::pour) world_ = pourWorld(sc_, clock_.pour);
     else world_ = std::make_unique<World>(sc_.world, layered ? layerOf(all_sites_, 0, layers) : all_sites_,
                                           containerWalls(sc_));
@@ -214,7 +214,7 @@ void Runner::phaseLogic()
     switch (clock_.phase) {
     case Phase::fill:
         if (pouring() || !settlePhaseOver()) return;
-        if (sc_.fill.method == FillMethod::layers && clock_.layers_added < std::min<int>(sc_.fill.layers, int(all_sites_.size()))) {
+        if (sc_.fill.method == FillMethod::layers && clock_.layers_added < fillLayers()) {
             addNextLayer();
             clock_.phase_start_s = t;
         } else {
@@ -325,7 +325,7 @@ void Runner::applyMotion()
 
 void Runner::addNextLayer()
 {
-    Particles layer = layerOf(all_sites_, clock_.layers_added, std::min<int>(sc_.fill.layers, int(all_sites_.size())));
+    Particles layer = layerOf(all_sites_, clock_.layers_added, fillLayers());
     const Particles& p = world_->particles();
     double top = -INFINITY, bottom = INFINITY;
     for (size_t i = 0; i < p.size(); ++i) top = std::max(top, p.pos[i].y() + p.radius[i]);

@@ -3,6 +3,7 @@
 // poured from a spout), events (remove a wall, tilt by walls or by gravity, trim), an optional final settle, and a measuring
 // window in which the wall sensors average; with a ship motion, the pressure histories. Writes the run folder (run_outputs.cpp) and
 // checkpoints (run_checkpoint.cpp), from which `orehold resume` continues bit for bit.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -89,6 +90,8 @@ private:
     void startMeasure();
     void addNextLayer();
     bool pouring() const { return sc_.fill.method == FillMethod::pour && !clock_.pour.done; }
+    /// The layers a layered fill comes in: fill.layers, or one per site where there are fewer.
+    int fillLayers() const { return std::min<int>(sc_.fill.layers, int(all_sites_.size())); }
     void pourNextBatch();
     void applyTrims();
     /// The cargo now, and its surface profile across the container's extent.
