@@ -190,7 +190,7 @@ add_executable(orehold_bench tools/bench_src/orehold_bench.cpp tools/bench_src/b
 target_link_libraries(orehold_bench PRIVATE orehold_app)
 
 if(OREHOLD_FUZZ)
-  foreach(target scenario checkpoint motion_csv lammps_dump)
+  foreach(target scenario checkpoint fill_state motion_csv lammps_dump)
     add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE orehold_app)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -22,11 +22,12 @@ std::string joined(const std::vector<std::string>& columns) { return fmt::format
 
 } // namespace
 
+CheckpointStamp fillStateStamp(const ScenarioDef& sc) { return {checkpointLayout(), fnv1a64(fillStamp(sc).dump())}; }
+
 void Runner::writeFillState() const
 {
-    const std::string stamp = fillStamp(sc_).dump();
     std::ostringstream out;
-    putString(out, stamp);
+    putString(out, fillStamp(sc_).dump());
     putRaw(out, clock_);
     writeWorldState(out, *world_);
     putString(out, joined(series_.columns()));
@@ -34,7 +35,7 @@ void Runner::writeFillState() const
     putRaw(out, uint64_t(series_.rowCount()));
     putProfile(out, fill_profile_);
     writeFileAtomically((std::filesystem::path(opt_.out_dir) / kFillStateFile).string(),
-                        sealCheckpoint(out.str(), {checkpointLayout(), fnv1a64(stamp)}));
+                        sealCheckpoint(out.str(), fillStateStamp(sc_)));
 }
 
 void Runner::startFromFill()

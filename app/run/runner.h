@@ -165,6 +165,9 @@ const char* phaseName(Phase p);
 CheckpointStamp checkpointStamp(const ScenarioDef& sc);
 /// The layout part of it (fill_state.bin's header carries it too).
 uint64_t checkpointLayout();
+/// What fill_state.bin of `sc`'s fill is sealed with: the layout, and the hash of the fill's
+/// record of the scenario (fillStamp), which the file also carries whole.
+CheckpointStamp fillStateStamp(const ScenarioDef& sc);
 
 /// The layer of all_sites that comes in as number k of n (k = 0 first).
 Particles layerOf(const Particles& all_sites, int k, int n);

@@ -31,11 +31,7 @@ static void writeSeeds(const fs::path& corpus)
         oh::Runner((*g_scenarios)[k], opt).run();
         std::ostringstream file;
         file << std::ifstream(fs::path(opt.out_dir) / "checkpoint.bin", std::ios::binary).rdbuf();
-        const std::string bytes = file.str();
-        const char unsealed = char(2 * k), sealed = char(2 * k + 1);
-        std::ofstream(corpus / ("seed_file_" + std::to_string(k)), std::ios::binary) << unsealed << bytes;
-        std::ofstream(corpus / ("seed_payload_" + std::to_string(k)), std::ios::binary)
-            << sealed << bytes.substr(oh::kCheckpointHeaderBytes);
+        oh::writeFuzzSeeds(corpus, k, file.str());
         fs::remove_all(opt.out_dir);
     }
 }
