@@ -40,7 +40,10 @@ static void writeSeeds(const fs::path& corpus)
         oh::RunOptions opt = *g_options;
         opt.out_dir = (*g_dir / "seed").string();
         fs::remove_all(opt.out_dir);
-        oh::Runner(oh::loadScenario(scenarioPath(c), withSet(c.sets, "output.fill_state=true")), opt).run();
+        // A tenth of a second at a time until the fill is saved: the rest of the run is not needed.
+        const oh::ScenarioDef sc = oh::loadScenario(scenarioPath(c), withSet(c.sets, "output.fill_state=true"));
+        for (opt.stop_at_s = 0.1; !fs::exists(fs::path(opt.out_dir) / oh::kFillStateFile); opt.stop_at_s += 0.1)
+            (opt.stop_at_s < 0.15 ? oh::Runner(sc, opt) : oh::Runner::resume(sc, opt)).run();
         std::ostringstream file;
         file << std::ifstream(fs::path(opt.out_dir) / oh::kFillStateFile, std::ios::binary).rdbuf();
         oh::writeFuzzSeeds(corpus, k, file.str());
