@@ -42,10 +42,13 @@ static void writeSeeds(const fs::path& corpus)
         fs::remove_all(opt.out_dir);
         // A tenth of a second at a time until the fill is saved: the rest of the run is not needed.
         const oh::ScenarioDef sc = oh::loadScenario(scenarioPath(c), withSet(c.sets, "output.fill_state=true"));
-        for (opt.stop_at_s = 0.1; !fs::exists(fs::path(opt.out_dir) / oh::kFillStateFile); opt.stop_at_s += 0.1)
-            (opt.stop_at_s < 0.15 ? oh::Runner(sc, opt) : oh::Runner::resume(sc, opt)).run();
+        const fs::path saved = fs::path(opt.out_dir) / oh::kFillStateFile;
+        bool ended = false;
+        for (opt.stop_at_s = 0.1; !ended && !fs::exists(saved); opt.stop_at_s += 0.1)
+            ended = (opt.stop_at_s < 0.15 ? oh::Runner(sc, opt) : oh::Runner::resume(sc, opt)).run() != oh::exit_interrupted;
+        if (!fs::exists(saved)) std::abort();  // the run ended without saving its fill: no seed
         std::ostringstream file;
-        file << std::ifstream(fs::path(opt.out_dir) / oh::kFillStateFile, std::ios::binary).rdbuf();
+        file << std::ifstream(saved, std::ios::binary).rdbuf();
         oh::writeFuzzSeeds(corpus, k, file.str());
         fs::remove_all(opt.out_dir);
     }
