@@ -42,6 +42,7 @@ struct RunClock {
     double main_end_s = NAN;
     double next_check_s = 0, next_series_s = 0, next_frame_s = 0, next_checkpoint_s = 0;
     int32_t frames = 0;
+    int32_t unused = 0;             ///< padding, written as zero: the clock is saved as raw bytes
     int64_t removed_particles = 0;  ///< taken out by the sink
     double wall_seconds = 0;        ///< spent so far, across resumes
     double cpu_seconds = 0;         ///< the process's CPU time, likewise
@@ -51,10 +52,12 @@ struct RunClock {
     PourState pour;                 ///< fill = pour
     CargoShape after_fill;          ///< the cargo when the fill has settled
     int32_t trims_done = 0;         ///< trim events applied (in the order of their times)
+    int32_t unused_too = 0;         ///< padding, likewise
     int64_t trimmed_particles = 0;
     double trimmed_mass_kg_m = 0;
     double roll_extreme_rad[2] = {0, 0};  ///< the largest roll pictured so far, port and starboard side down
 };
+static_assert(sizeof(RunClock) == 296, "RunClock has padding");
 
 struct RunOptions {
     std::string out_dir;
