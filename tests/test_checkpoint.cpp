@@ -225,9 +225,7 @@ TEST_CASE("checkpoint: the fuzzer's findings are refused (tests/fuzz_regressions
         // The first byte picks the run and whether the rest is sealed as valid for it (the fuzz target's rule).
         const FuzzCheckpointCase& c = fuzzCheckpointCase(uint8_t(input[0]));
         const std::string scenario = std::string(OREHOLD_SOURCE_DIR) + "/scenarios/" + c.scenario;
-        const std::string bytes = fuzzInputSealed(uint8_t(input[0]))
-                                      ? sealCheckpoint(input.substr(1), checkpointStamp(loadScenario(scenario, c.sets)))
-                                      : input.substr(1);
+        const std::string bytes = fuzzInputFile(input, checkpointStamp(loadScenario(scenario, c.sets)));
         CHECK_MESSAGE(resumeFrom(bytes, c.sets, scenario) != "loaded", e.path().string());
         ++files;
     }
