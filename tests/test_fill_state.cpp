@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "errors.h"
+#include "fuzz/checkpoint_cases.h"
+#include "run/fill_state.h"
 #include "run/forecast.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
@@ -171,6 +173,37 @@ TEST_CASE("fill state: a sealed fill whose run clock awaits a time that never co
         msg = e.what();
     }
     CHECK_MESSAGE(msg.find("fill_state.bin: not a fill state (its record of the scenario is not JSON)") != std::string::npos, msg);
+}
+
+TEST_CASE("fill state: a record of the scenario that is no JSON object, or an empty one, is named as the difference")
+{
+    const nlohmann::json here = {{"seed", 1}, {"particles", {{"count", 200}}}};
+    // Before: flatten() keys the root "", and naming it as a path threw std::out_of_range.
+    CHECK(differences(9, here) ==
+          "the record: 9 in the fill, absent here; particles.count: absent in the fill, 200 here; seed: absent in the fill, 1 here");
+    CHECK(differences(nlohmann::json::object(), here).find("the record: null in the fill, absent here; ") == 0);
+    CHECK(differences(here, here).empty());
+}
+
+TEST_CASE("fill state: the fuzzer's findings are refused (tests/fuzz_regressions/fill_state, as fuzz/fuzz_fill_state.cpp)")
+{
+    const fs::path from = freshDir("orehold_fill_findings");
+    fs::create_directories(from);
+    std::ofstream(from / kFillStateFile);  // the scenario reader wants start_from to exist
+    const std::vector<ScenarioDef> starts = fuzzCaseScenarios({startFrom(from)});
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(std::string(OREHOLD_SOURCE_DIR) + "/tests/fuzz_regressions/fill_state")) {
+        const std::string input = slurp(e.path());
+        REQUIRE(!input.empty());
+        const ScenarioDef& sc = starts[fuzzCheckpointIndex(uint8_t(input[0]))];
+        std::ofstream(from / kFillStateFile, std::ios::binary | std::ios::trunc) << fuzzInputFile(input, fillStateStamp(sc));
+        RunOptions opt;
+        opt.out_dir = freshDir("orehold_fill_finding_run").string();
+        opt.quiet = true;
+        CHECK_THROWS_AS_MESSAGE(Runner(sc, opt), InputError, e.path().string());
+        ++files;
+    }
+    CHECK(files >= 1);
 }
 
 TEST_CASE("fill state: a missing file is refused when the scenario is read, naming the key")

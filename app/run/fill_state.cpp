@@ -33,7 +33,8 @@ std::string differences(const nlohmann::json& fill, const nlohmann::json& here)
         const auto x = a.find(k), y = b.find(k);
         if (x != a.end() && y != b.end() && *x == *y) continue;
         if (n++ >= kNamed) continue;
-        std::string dotted = k.substr(1);
+        // The root's key is "" where a record is no object, or an empty one (found by fuzzing).
+        std::string dotted = k.empty() ? "the record" : k.substr(1);
         for (char& c : dotted) c = c == '/' ? '.' : c;
         out += fmt::format("{}{}: {} in the fill, {} here", out.empty() ? "" : "; ", dotted,
                            x == a.end() ? "absent" : x->dump(), y == b.end() ? "absent" : y->dump());
